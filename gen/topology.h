@@ -1,0 +1,35 @@
+/* topology.h - what a mesh is: counts, Euler characteristic, boundary,
+ * orientability, area, enclosed volume.  Computed from the face list alone,
+ * so it checks the builder rather than trusting it. */
+#ifndef TG_TOPOLOGY_H
+#define TG_TOPOLOGY_H
+
+#include "mesh.h"
+
+typedef struct {
+    uint32_t vertices, edges, faces;
+    long euler;
+    int boundary_components;
+    int orientable;             /* faces can be oriented consistently */
+    int oriented;               /* ... and already are */
+    int closed;                 /* no boundary edge */
+    int manifold_edges;         /* every edge in one or two faces */
+    uint32_t degenerate_faces;  /* repeated index or zero area */
+    uint32_t unused_vertices;
+    double area;
+    double volume;              /* signed; meaningful when closed & oriented */
+    double bbox[6];             /* min x y z, max x y z */
+} tg_topology;
+
+/* Returns 0, or -1 when memory runs out. */
+int tg_mesh_topology(const tg_mesh *m, tg_topology *t);
+
+/* Boundary curves as closed vertex loops, following each boundary edge in
+ * the direction its face gives it.  On return *loops holds the vertices of
+ * all loops back to back and *starts[k] .. *starts[k+1] delimits loop k.
+ * Returns the number of loops, or -1 when the boundary is not a union of
+ * simple loops or memory runs out.  Free both arrays with free(). */
+int tg_mesh_boundary_loops(const tg_mesh *m, uint32_t **loops,
+                           uint32_t **starts);
+
+#endif

@@ -1,0 +1,138 @@
+/* toric.h - a toric surface: polygon, real structure, terms, evaluation.
+ *
+ * Built from a parsed spec (spec.h).  For each lattice point m the term is
+ *     coef(m) * prod_i l_i^{h_i(m)} * T_m(angles)
+ * where the l_i are the real facet variables (t, 1-t; or, for the standard
+ * real structure, the affine facet forms on the polygon itself), coef(m) is
+ * the multinomial coefficient of the real exponents (so the real factors are
+ * Bernstein polynomials B_i^n(t), as the paper writes them), and T_m is the
+ * control point P_m, or P^c cos(k.angles) + P^s sin(k.angles) for a
+ * conjugate pair.
+ *
+ * The surface has exactly two parameters q = (q0, q1):
+ *   - t and an angle (a reflection or swap: one real normal direction);
+ *   - psi and an angle, for "domain t all": (1-t : t) = (cos psi : sin psi),
+ *     psi in [0, pi), covers t over the whole projective line;
+ *   - two angles (central symmetry: two conjugate pairs of normals);
+ *   - the lattice coordinates (x, y) on the polygon (standard structure).
+ * Angles are scaled so that their frequencies have gcd 1: the paper's alpha
+ * is 2 arg z when only even powers of z occur. */
+#ifndef TG_TORIC_H
+#define TG_TORIC_H
+
+#include "lattice.h"
+#include "spec.h"
+
+typedef enum {
+    TG_PARAM_REAL,          /* t on an interval */
+    TG_PARAM_PROJ,          /* psi in [0, pi): t over the projective line */
+    TG_PARAM_ANGLE,         /* an angle on an interval of length <= 2 pi */
+    TG_PARAM_LATTICE,       /* a lattice coordinate (standard structure) */
+} tg_param_kind;
+
+typedef struct {
+    tg_param_kind kind;
+    char name[TG_NAME_LEN];
+    double lo, hi;
+    int periodic;           /* the domain wraps: hi is glued to lo */
+} tg_param;
+
+typedef enum {
+    TG_FORM_T,              /* t (REAL) or sin psi (PROJ) */
+    TG_FORM_1MT,            /* 1 - t (REAL) or cos psi (PROJ) */
+    TG_FORM_AFFINE,         /* <n, (x,y)> + a on the polygon (standard) */
+} tg_form_kind;
+
+typedef struct {
+    tg_form_kind kind;
+    tg_lpt n;               /* the normal of nu this form belongs to */
+    int a;                  /* support offset */
+} tg_form;
+
+typedef struct {
+    tg_lpt m, m2;           /* m2 = c(m); m2 == m for a real point */
+    char label[TG_NAME_LEN];
+    double coef;
+    int e[TG_MAX_NORMALS];  /* exponent of each real form */
+    int freq[2];            /* frequency on q0, q1 (nonzero only on angles) */
+    int pair;               /* T_m = pc cos + ps sin; else T_m = pc */
+    double pc[4], ps[4];
+} tg_term;
+
+typedef struct {
+    tg_lpt m;
+    int theta_vol2;         /* Vol2(Theta_m); != 1: singular (Theorem 2.6) */
+} tg_vertex_info;
+
+typedef struct {
+    char name[TG_NAME_LEN];
+    char title[160];
+    int standard;           /* standard real structure: domain = polygon */
+    tg_polygon poly;
+    int nlattice, vol2;
+    tg_vertex_info vinfo[TG_MAX_POLY];
+
+    int nnormals;           /* the collection nu actually used */
+    tg_lpt nu[TG_MAX_NORMALS];
+    tg_role nu_role[TG_MAX_NORMALS];
+
+    tg_param param[2];
+    int nforms;
+    tg_form forms[TG_MAX_NORMALS];
+    int nterms;
+    tg_term *terms;         /* owned */
+    int res[2];             /* default mesh resolution (segments) */
+} tg_surface;
+
+/* Checks the spec against the polygon and real structure and builds the
+ * surface.  Every semantic error is reported at the spec position it
+ * concerns.  Returns 0, or -1 with d set and *s left empty. */
+int tg_surface_build(const tg_spec *spec, tg_surface *s, tg_diag *d);
+void tg_surface_free(tg_surface *s);
+
+/* Homogeneous point X(q) in R^4 with first and second partials. */
+typedef struct {
+    double X[4], Xu[4], Xv[4], Xuu[4], Xuv[4], Xvv[4];
+} tg_jet;
+void tg_surface_jet(const tg_surface *s, const double q[2], tg_jet *j);
+
+/* Affine point and its first partials.  Returns 0 when the point is at
+ * infinity (|x0| negligible against |X|), 1 otherwise. */
+int tg_surface_point(const tg_surface *s, const double q[2], double p[3],
+                     double pu[3], double pv[3]);
+
+/* Unit normal, the direction of p_u x p_v, from exact derivatives.  Returns
+ * 0 (n zeroed) where p_u x p_v vanishes, e.g. on a collapsed edge. */
+int tg_surface_normal(const tg_surface *s, const double q[2], double n[3]);
+
+/* Limit of the unit normal at q approached along q0 from the side
+ * sign(side) (+1: from larger q0), at fixed q1.  Exact: it is the leading
+ * Taylor coefficient in q0 of the cross product numerator.  Works where
+ * p_q1 vanishes identically (poles, apexes, horn points).  Returns 0 if
+ * no coefficient up to a fixed order is nonzero. */
+int tg_surface_normal_limit(const tg_surface *s, const double q[2], int side,
+                            double n[3]);
+
+/* Principal curvatures k1 <= k2 at q, signed against the normal of
+ * tg_surface_normal (positive where the surface bends away from n... i.e.
+ * towards -n).  Returns 0 where the normal does not exist. */
+int tg_surface_curvatures(const tg_surface *s, const double q[2], double *k1,
+                          double *k2);
+
+/* What the curve q0 = value is on the surface, decided from the terms
+ * (not from coordinates): where a real facet variable vanishes only the
+ * terms of one face of the polygon survive. */
+typedef enum {
+    TG_EDGE_PLAIN,          /* an ordinary curve (or no facet variable vanishes) */
+    TG_EDGE_POINT,          /* collapses to one point: pole, apex, horn point */
+    TG_EDGE_FOLD,           /* a curve covered twice: q1 ~ q1 + pi (Moebius core,
+                               cross-cap rim) */
+    TG_EDGE_BAD,            /* covered more than twice, or every term vanishes */
+} tg_edge_kind;
+tg_edge_kind tg_surface_edge(const tg_surface *s, double q0);
+
+/* The parametrization in the paper's notation, e.g.
+ * "P0 B0^2(t) + B1^2(t) (P1c cos phi + P1s sin phi) + P2 B2^2(t)". */
+void tg_surface_describe(const tg_surface *s, char *buf, size_t size);
+
+#endif
