@@ -12,7 +12,7 @@ typedef struct {
 
 typedef struct {
     char file[256];         /* spec path, or "command line" for -D values */
-    char msg[768];          /* "file:line:col: message", ready to print */
+    char msg[1024];         /* "file:line:col: message", ready to print */
     int set;                /* nonzero once an error was recorded */
 } tg_diag;
 

@@ -23,6 +23,7 @@ typedef struct {
     double scale;           /* --scale, default 1 */
     double thickness;       /* --thickness, default 0 */
     int has_thickness;
+    int res[2];             /* resolution the mesh was built with */
     const char *template_name;  /* --template, scene writer */
     const char *template_dir;   /* directory holding the templates */
 } tg_job;

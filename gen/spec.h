@@ -12,6 +12,8 @@
 #ifndef TG_SPEC_H
 #define TG_SPEC_H
 
+#include <stddef.h>
+
 #include "diag.h"
 
 enum {

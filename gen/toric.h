@@ -113,9 +113,9 @@ int tg_surface_normal(const tg_surface *s, const double q[2], double n[3]);
 int tg_surface_normal_limit(const tg_surface *s, const double q[2], int side,
                             double n[3]);
 
-/* Principal curvatures k1 <= k2 at q, signed against the normal of
- * tg_surface_normal (positive where the surface bends away from n... i.e.
- * towards -n).  Returns 0 where the normal does not exist. */
+/* Principal curvatures k1 <= k2 at q, positive where the surface bends
+ * away from the normal of tg_surface_normal (the unit sphere with outward
+ * normal has +1).  Returns 0 where the normal does not exist. */
 int tg_surface_curvatures(const tg_surface *s, const double q[2], double *k1,
                           double *k2);
 

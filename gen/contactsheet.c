@@ -1,0 +1,211 @@
+/* contactsheet.c - tiles PNG images into one labelled overview image.
+ *
+ *   contactsheet [-c COLS] [-w TILE_WIDTH] OUT.png IN.png...
+ *
+ * Every input is scaled (area average when shrinking, nearest pixel when
+ * growing) to fit a tile of TILE_WIDTH (default 256) by the aspect of the
+ * first input, centred, on white, and labelled below with its file name
+ * (upper case, built-in 5x7 font).  COLS defaults to ceil(sqrt(n)).  Inputs
+ * may be any PNG (alpha is composited on white).  Does not keep colour
+ * profiles or metadata; the output is 8-bit RGB.  Exit 0, or 1 on error. */
+#include <math.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { GAP = 8, GLYPH_SCALE = 2, LABEL_H = 7 * GLYPH_SCALE + 8 };
+
+typedef struct {
+    unsigned w, h;
+    unsigned char *rgb;
+} image;
+
+/* 5x7 glyphs, 7 rows top to bottom, bit 4 is the leftmost column. */
+static const char glyph_chars[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ_-.";
+static const unsigned char glyphs[][7] = {
+    {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}, {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E},
+    {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}, {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E},
+    {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}, {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E},
+    {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}, {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08},
+    {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}, {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C},
+    {0x0E, 0x11, 0x11, 0x11, 0x1F, 0x11, 0x11}, {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E},
+    {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E}, {0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C},
+    {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F}, {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10},
+    {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F}, {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11},
+    {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}, {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C},
+    {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11}, {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F},
+    {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11}, {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11},
+    {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}, {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10},
+    {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D}, {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11},
+    {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E}, {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04},
+    {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}, {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04},
+    {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A}, {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11},
+    {0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04}, {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F},
+    {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F}, {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00},
+    {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C},
+};
+
+static int load(const char *path, image *img)
+{
+    png_image pi;
+    memset(&pi, 0, sizeof pi);
+    pi.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&pi, path)) {
+        fprintf(stderr, "contactsheet: %s: %s\n", path, pi.message);
+        return -1;
+    }
+    pi.format = PNG_FORMAT_RGB;
+    img->w = pi.width;
+    img->h = pi.height;
+    img->rgb = malloc(PNG_IMAGE_SIZE(pi));
+    png_color white = {255, 255, 255};
+    if (!img->rgb || !png_image_finish_read(&pi, &white, img->rgb, 0, NULL)) {
+        fprintf(stderr, "contactsheet: %s: %s\n", path,
+                img->rgb ? pi.message : "out of memory");
+        png_image_free(&pi);
+        free(img->rgb);
+        img->rgb = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+/* Scales src into the w x h box of dst at (x0, y0), keeping its aspect. */
+static void blit_scaled(const image *src, image *dst, unsigned x0, unsigned y0,
+                        unsigned w, unsigned h)
+{
+    double f = fmin((double)w / src->w, (double)h / src->h);
+    unsigned tw = (unsigned)(src->w * f + 0.5), th = (unsigned)(src->h * f + 0.5);
+    if (tw < 1) tw = 1;
+    if (th < 1) th = 1;
+    x0 += (w - tw) / 2;
+    y0 += (h - th) / 2;
+    for (unsigned ty = 0; ty < th; ty++) {
+        unsigned sy0 = (unsigned)((double)ty * src->h / th);
+        unsigned sy1 = (unsigned)((double)(ty + 1) * src->h / th);
+        if (sy1 <= sy0) sy1 = sy0 + 1;
+        for (unsigned tx = 0; tx < tw; tx++) {
+            unsigned sx0 = (unsigned)((double)tx * src->w / tw);
+            unsigned sx1 = (unsigned)((double)(tx + 1) * src->w / tw);
+            if (sx1 <= sx0) sx1 = sx0 + 1;
+            unsigned long sum[3] = {0, 0, 0}, n = 0;
+            for (unsigned sy = sy0; sy < sy1 && sy < src->h; sy++)
+                for (unsigned sx = sx0; sx < sx1 && sx < src->w; sx++, n++)
+                    for (int c = 0; c < 3; c++)
+                        sum[c] += src->rgb[3 * ((size_t)sy * src->w + sx) + c];
+            unsigned char *q = dst->rgb + 3 * ((size_t)(y0 + ty) * dst->w + x0 + tx);
+            for (int c = 0; c < 3; c++)
+                q[c] = (unsigned char)(n ? (sum[c] + n / 2) / n : 255);
+        }
+    }
+}
+
+/* Draws the file name of path (no directory, no ".png"), centred in a
+ * band of width w starting at (x0, y0); clipped to that width. */
+static void draw_label(image *dst, const char *path, unsigned x0, unsigned y0,
+                       unsigned w)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t n = strlen(base);
+    if (n > 4 && !strcmp(base + n - 4, ".png"))
+        n -= 4;
+    unsigned adv = 6 * GLYPH_SCALE;
+    if (n * adv > w)
+        n = w / adv;
+    unsigned x = x0 + (w - (unsigned)n * adv) / 2;
+    for (size_t i = 0; i < n; i++, x += adv) {
+        char ch = base[i];
+        if (ch >= 'a' && ch <= 'z')
+            ch = (char)(ch - 'a' + 'A');
+        const char *g = ch ? strchr(glyph_chars, ch) : NULL;
+        if (!g)
+            continue;
+        const unsigned char *rows = glyphs[g - glyph_chars];
+        for (unsigned r = 0; r < 7 * GLYPH_SCALE; r++)
+            for (unsigned c = 0; c < 5 * GLYPH_SCALE; c++) {
+                if (!(rows[r / GLYPH_SCALE] & (0x10 >> (c / GLYPH_SCALE))))
+                    continue;
+                unsigned char *q = dst->rgb + 3 * ((size_t)(y0 + r) * dst->w + x + c);
+                q[0] = q[1] = q[2] = 48;
+            }
+    }
+}
+
+static int save(const char *path, const image *img)
+{
+    png_image pi;
+    memset(&pi, 0, sizeof pi);
+    pi.version = PNG_IMAGE_VERSION;
+    pi.width = img->w;
+    pi.height = img->h;
+    pi.format = PNG_FORMAT_RGB;
+    if (!png_image_write_to_file(&pi, path, 0, img->rgb, 0, NULL)) {
+        fprintf(stderr, "contactsheet: %s: %s\n", path, pi.message);
+        return -1;
+    }
+    return 0;
+}
+
+static void usage(void)
+{
+    fprintf(stderr, "usage: contactsheet [-c COLS] [-w TILE_WIDTH] OUT.png IN.png...\n");
+    exit(1);
+}
+
+static unsigned count_arg(const char *s)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || v < 1 || v > 4096)
+        usage();
+    return (unsigned)v;
+}
+
+int main(int argc, char **argv)
+{
+    unsigned cols = 0, tile_w = 256;
+    int i = 1;
+    for (; i + 1 < argc && argv[i][0] == '-'; i += 2) {
+        if (!strcmp(argv[i], "-c"))
+            cols = count_arg(argv[i + 1]);
+        else if (!strcmp(argv[i], "-w"))
+            tile_w = count_arg(argv[i + 1]);
+        else
+            usage();
+    }
+    if (argc - i < 2)
+        usage();
+    const char *out = argv[i++];
+    unsigned n = (unsigned)(argc - i);
+    image *in = calloc(n, sizeof *in);
+    if (!in)
+        return 1;
+    for (unsigned k = 0; k < n; k++)
+        if (load(argv[i + (int)k], &in[k]))
+            return 1;
+    if (!cols)
+        cols = (unsigned)ceil(sqrt((double)n));
+    unsigned rows = (n + cols - 1) / cols;
+    unsigned tile_h = (unsigned)((double)tile_w * in[0].h / in[0].w + 0.5);
+    if (tile_h < 1) tile_h = 1;
+    image sheet;
+    sheet.w = GAP + cols * (tile_w + GAP);
+    sheet.h = GAP + rows * (tile_h + LABEL_H + GAP);
+    sheet.rgb = malloc((size_t)sheet.w * sheet.h * 3);
+    if (!sheet.rgb)
+        return 1;
+    memset(sheet.rgb, 255, (size_t)sheet.w * sheet.h * 3);
+    for (unsigned k = 0; k < n; k++) {
+        unsigned x = GAP + (k % cols) * (tile_w + GAP);
+        unsigned y = GAP + (k / cols) * (tile_h + LABEL_H + GAP);
+        blit_scaled(&in[k], &sheet, x, y, tile_w, tile_h);
+        draw_label(&sheet, argv[i + (int)k], x, y + tile_h + 5, tile_w);
+        free(in[k].rgb);
+    }
+    free(in);
+    int rc = save(out, &sheet) ? 1 : 0;
+    free(sheet.rgb);
+    return rc;
+}

@@ -1,0 +1,414 @@
+/* eval.c - exact evaluation of a toric surface: points, derivatives,
+ * normals (with limits where p_q1 vanishes), curvatures, edge analysis. */
+#include <math.h>
+#include <string.h>
+
+#include "toric.h"
+
+/* Value, gradient and Hessian (uu, uv, vv) of a scalar function of q. */
+typedef struct {
+    double f, g[2], h[3];
+} jet1;
+
+static double ipow(double x, int e)
+{
+    double r = 1;
+    while (e-- > 0)
+        r *= x;
+    return r;
+}
+
+/* The facet form l(q) with its derivatives. */
+static jet1 form_jet(const tg_surface *s, const tg_form *f, const double q[2])
+{
+    jet1 j = {0, {0, 0}, {0, 0, 0}};
+    int proj = s->param[0].kind == TG_PARAM_PROJ;
+    switch (f->kind) {
+    case TG_FORM_T:
+        if (proj) {
+            j.f = sin(q[0]);
+            j.g[0] = cos(q[0]);
+            j.h[0] = -j.f;
+        } else {
+            j.f = q[0];
+            j.g[0] = 1;
+        }
+        break;
+    case TG_FORM_1MT:
+        if (proj) {
+            j.f = cos(q[0]);
+            j.g[0] = -sin(q[0]);
+            j.h[0] = -j.f;
+        } else {
+            j.f = 1 - q[0];
+            j.g[0] = -1;
+        }
+        break;
+    case TG_FORM_AFFINE:
+        j.f = f->n.x * q[0] + f->n.y * q[1] + f->a;
+        j.g[0] = f->n.x;
+        j.g[1] = f->n.y;
+        break;
+    }
+    return j;
+}
+
+/* l^e with derivatives, without dividing by l (l may be zero). */
+static jet1 power_jet(jet1 l, int e)
+{
+    jet1 r = {1, {0, 0}, {0, 0, 0}};
+    if (e == 0)
+        return r;
+    double pe = ipow(l.f, e), pe1 = ipow(l.f, e - 1), pe2 = e >= 2 ? ipow(l.f, e - 2) : 0;
+    r.f = pe;
+    for (int i = 0; i < 2; i++)
+        r.g[i] = e * pe1 * l.g[i];
+    double a = e * (e - 1) * pe2, c = e * pe1;
+    r.h[0] = a * l.g[0] * l.g[0] + c * l.h[0];
+    r.h[1] = a * l.g[0] * l.g[1] + c * l.h[1];
+    r.h[2] = a * l.g[1] * l.g[1] + c * l.h[2];
+    return r;
+}
+
+static jet1 mul_jet(jet1 a, jet1 b)
+{
+    jet1 r;
+    r.f = a.f * b.f;
+    r.g[0] = a.g[0] * b.f + a.f * b.g[0];
+    r.g[1] = a.g[1] * b.f + a.f * b.g[1];
+    r.h[0] = a.h[0] * b.f + 2 * a.g[0] * b.g[0] + a.f * b.h[0];
+    r.h[1] = a.h[1] * b.f + a.g[0] * b.g[1] + a.g[1] * b.g[0] + a.f * b.h[1];
+    r.h[2] = a.h[2] * b.f + 2 * a.g[1] * b.g[1] + a.f * b.h[2];
+    return r;
+}
+
+static jet1 real_factor(const tg_surface *s, const tg_term *t, const double q[2])
+{
+    jet1 r = {t->coef, {0, 0}, {0, 0, 0}};
+    for (int i = 0; i < s->nforms; i++)
+        if (t->e[i])
+            r = mul_jet(r, power_jet(form_jet(s, &s->forms[i], q), t->e[i]));
+    return r;
+}
+
+void tg_surface_jet(const tg_surface *s, const double q[2], tg_jet *j)
+{
+    memset(j, 0, sizeof *j);
+    for (int k = 0; k < s->nterms; k++) {
+        const tg_term *t = &s->terms[k];
+        jet1 r = real_factor(s, t, q);
+        double T[4], Tg[2][4];
+        double th = t->freq[0] * q[0] + t->freq[1] * q[1];
+        double c = t->pair ? cos(th) : 1, sn = t->pair ? sin(th) : 0;
+        for (int i = 0; i < 4; i++) {
+            T[i] = t->pc[i] * c + t->ps[i] * sn;
+            double dT = t->pair ? -t->pc[i] * sn + t->ps[i] * c : 0;
+            Tg[0][i] = t->freq[0] * dT;
+            Tg[1][i] = t->freq[1] * dT;
+        }
+        for (int i = 0; i < 4; i++) {
+            /* T'' = -f_a f_b T for the trigonometric factor */
+            double f0 = t->freq[0], f1 = t->freq[1];
+            j->X[i] += r.f * T[i];
+            j->Xu[i] += r.g[0] * T[i] + r.f * Tg[0][i];
+            j->Xv[i] += r.g[1] * T[i] + r.f * Tg[1][i];
+            j->Xuu[i] += r.h[0] * T[i] + 2 * r.g[0] * Tg[0][i] - r.f * f0 * f0 * T[i];
+            j->Xuv[i] += r.h[1] * T[i] + r.g[0] * Tg[1][i] + r.g[1] * Tg[0][i] - r.f * f0 * f1 * T[i];
+            j->Xvv[i] += r.h[2] * T[i] + 2 * r.g[1] * Tg[1][i] - r.f * f1 * f1 * T[i];
+        }
+    }
+}
+
+static void cross(const double a[3], const double b[3], double r[3])
+{
+    r[0] = a[1] * b[2] - a[2] * b[1];
+    r[1] = a[2] * b[0] - a[0] * b[2];
+    r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static int finite_point(const double X[4])
+{
+    double big = fabs(X[1]) + fabs(X[2]) + fabs(X[3]);
+    return fabs(X[0]) > 1e-12 * big && fabs(X[0]) > 1e-300;
+}
+
+/* p = Xbar/x0 and its first partials. */
+static void affine1(const tg_jet *j, double p[3], double pu[3], double pv[3])
+{
+    double w = j->X[0];
+    for (int i = 0; i < 3; i++) {
+        p[i] = j->X[i + 1] / w;
+        pu[i] = (j->Xu[i + 1] - j->Xu[0] * p[i]) / w;
+        pv[i] = (j->Xv[i + 1] - j->Xv[0] * p[i]) / w;
+    }
+}
+
+int tg_surface_point(const tg_surface *s, const double q[2], double p[3],
+                     double pu[3], double pv[3])
+{
+    tg_jet j;
+    tg_surface_jet(s, q, &j);
+    if (!finite_point(j.X))
+        return 0;
+    double du[3], dv[3];
+    affine1(&j, p, pu ? pu : du, pv ? pv : dv);
+    return 1;
+}
+
+/* Numerator M of p_u x p_v = M / x0^3, written so that it stays exact where
+ * p_v vanishes identically (no division by x0 before the cross product). */
+static void normal_numerator(const double X[4], const double Xu[4], const double Xv[4], double M[3])
+{
+    double a[3], b[3], c[3];
+    cross(Xu + 1, Xv + 1, a);
+    cross(X + 1, Xu + 1, b);
+    cross(Xv + 1, X + 1, c);
+    for (int i = 0; i < 3; i++)
+        M[i] = X[0] * a[i] + Xv[0] * b[i] + Xu[0] * c[i];
+}
+
+static int unit_or_zero(double n[3], double scale)
+{
+    double len = sqrt(dot3(n, n));
+    if (!(len > scale) || !isfinite(len)) {
+        n[0] = n[1] = n[2] = 0;
+        return 0;
+    }
+    for (int i = 0; i < 3; i++)
+        n[i] /= len;
+    return 1;
+}
+
+int tg_surface_normal(const tg_surface *s, const double q[2], double n[3])
+{
+    tg_jet j;
+    tg_surface_jet(s, q, &j);
+    if (!finite_point(j.X)) {
+        n[0] = n[1] = n[2] = 0;
+        return 0;
+    }
+    normal_numerator(j.X, j.Xu, j.Xv, n);
+    double sx = fabs(j.X[0]) + fabs(j.X[1]) + fabs(j.X[2]) + fabs(j.X[3]);
+    double su = fabs(j.Xu[0]) + fabs(j.Xu[1]) + fabs(j.Xu[2]) + fabs(j.Xu[3]);
+    double sv = fabs(j.Xv[0]) + fabs(j.Xv[1]) + fabs(j.Xv[2]) + fabs(j.Xv[3]);
+    if (j.X[0] < 0)
+        for (int i = 0; i < 3; i++)
+            n[i] = -n[i];
+    return unit_or_zero(n, 1e-11 * sx * su * sv);
+}
+
+/* ---- truncated power series in s = q0 - q0*, for normal limits ---- */
+
+enum { SER = 14 };
+typedef struct {
+    double c[SER];
+} series;
+
+static series ser_mul(const series *a, const series *b)
+{
+    series r;
+    memset(&r, 0, sizeof r);
+    for (int i = 0; i < SER; i++)
+        for (int k = 0; i + k < SER; k++)
+            r.c[i + k] += a->c[i] * b->c[k];
+    return r;
+}
+
+/* Snaps cos/sin of multiples of pi/2 to exact values, so that a facet
+ * variable that vanishes there is exactly zero in the series. */
+static double snap(double x) { return fabs(x) < 1e-15 ? 0 : x; }
+
+/* Series of sin(x0 + a s) if want_sin, else cos(x0 + a s). */
+static series trig_series(double x0, double a, int want_sin)
+{
+    series r;
+    double c = snap(cos(x0)), sn = snap(sin(x0)), ak = 1, fact = 1;
+    for (int k = 0; k < SER; k++) {
+        /* d^k/dx^k of sin at x0: sin, cos, -sin, -cos ... */
+        double dsin[4] = {sn, c, -sn, -c}, dcos[4] = {c, -sn, -c, sn};
+        r.c[k] = (want_sin ? dsin[k % 4] : dcos[k % 4]) * ak / fact;
+        ak *= a;
+        fact *= k + 1;
+    }
+    return r;
+}
+
+static series form_series(const tg_surface *s, const tg_form *f, const double q[2])
+{
+    series r;
+    memset(&r, 0, sizeof r);
+    int proj = s->param[0].kind == TG_PARAM_PROJ;
+    if (proj && f->kind != TG_FORM_AFFINE)
+        return trig_series(q[0], 1, f->kind == TG_FORM_T);
+    jet1 j = form_jet(s, f, q);
+    r.c[0] = j.f;
+    r.c[1] = j.g[0];
+    return r;
+}
+
+typedef struct {
+    series X[4], Xu[4], Xv[4];
+} jet_series;
+
+static void surface_series(const tg_surface *s, const double q[2], jet_series *js)
+{
+    memset(js, 0, sizeof *js);
+    for (int k = 0; k < s->nterms; k++) {
+        const tg_term *t = &s->terms[k];
+        series r;
+        memset(&r, 0, sizeof r);
+        r.c[0] = t->coef;
+        for (int i = 0; i < s->nforms; i++)
+            if (t->e[i]) {
+                series l = form_series(s, &s->forms[i], q);
+                for (int e = 0; e < t->e[i]; e++)
+                    r = ser_mul(&r, &l);
+            }
+        double th = t->freq[0] * q[0] + t->freq[1] * q[1];
+        series cs = trig_series(th, t->freq[0], 0), sn = trig_series(th, t->freq[0], 1);
+        if (!t->pair) {
+            memset(&cs, 0, sizeof cs);
+            memset(&sn, 0, sizeof sn);
+            cs.c[0] = 1;
+        }
+        series rc = ser_mul(&r, &cs), rs = ser_mul(&r, &sn);
+        for (int i = 0; i < 4; i++)
+            for (int n = 0; n < SER; n++) {
+                js->X[i].c[n] += rc.c[n] * t->pc[i] + rs.c[n] * t->ps[i];
+                /* d/dq1 of pc cos + ps sin = f1 (ps cos - pc sin) */
+                js->Xv[i].c[n] += t->freq[1] * (rc.c[n] * t->ps[i] - rs.c[n] * t->pc[i]);
+            }
+    }
+    for (int i = 0; i < 4; i++)
+        for (int n = 0; n + 1 < SER; n++)
+            js->Xu[i].c[n] = (n + 1) * js->X[i].c[n + 1];
+}
+
+static void cross_series(const series *a, const series *b, series r[3])
+{
+    for (int i = 0; i < 3; i++) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        series p = ser_mul(&a[j], &b[k]), m = ser_mul(&a[k], &b[j]);
+        for (int n = 0; n < SER; n++)
+            r[i].c[n] = p.c[n] - m.c[n];
+    }
+}
+
+int tg_surface_normal_limit(const tg_surface *s, const double q[2], int side,
+                            double n[3])
+{
+    jet_series js;
+    series a[3], b[3], c[3], M[3];
+    surface_series(s, q, &js);
+    cross_series(js.Xu + 1, js.Xv + 1, a);
+    cross_series(js.X + 1, js.Xu + 1, b);
+    cross_series(js.Xv + 1, js.X + 1, c);
+    for (int i = 0; i < 3; i++) {
+        series t0 = ser_mul(&js.X[0], &a[i]), t1 = ser_mul(&js.Xv[0], &b[i]),
+               t2 = ser_mul(&js.Xu[0], &c[i]);
+        for (int k = 0; k < SER; k++)
+            M[i].c[k] = t0.c[k] + t1.c[k] + t2.c[k];
+    }
+    double big = 0;
+    for (int k = 0; k < SER - 2; k++)
+        for (int i = 0; i < 3; i++)
+            big = fmax(big, fabs(M[i].c[k]));
+    n[0] = n[1] = n[2] = 0;
+    if (!finite_point((double[4]){js.X[0].c[0], js.X[1].c[0], js.X[2].c[0], js.X[3].c[0]}))
+        return 0;
+    /* The last two orders are incomplete (X_u loses one), so stop before. */
+    for (int k = 0; k < SER - 2; k++) {
+        double v[3] = {M[0].c[k], M[1].c[k], M[2].c[k]};
+        if (sqrt(dot3(v, v)) <= 1e-9 * big)
+            continue;
+        double sg = (js.X[0].c[0] < 0 ? -1 : 1) * ((k % 2 && side < 0) ? -1 : 1);
+        for (int i = 0; i < 3; i++)
+            n[i] = sg * v[i];
+        return unit_or_zero(n, 0);
+    }
+    return 0;
+}
+
+/* Affine second partials from the homogeneous jet (p already known). */
+static void affine2(const tg_jet *j, const double p[3], const double pu[3], const double pv[3],
+                    double puu[3], double puv[3], double pvv[3])
+{
+    double w = j->X[0];
+    for (int i = 0; i < 3; i++) {
+        puu[i] = (j->Xuu[i + 1] - j->Xuu[0] * p[i] - 2 * j->Xu[0] * pu[i]) / w;
+        puv[i] = (j->Xuv[i + 1] - j->Xuv[0] * p[i] - j->Xu[0] * pv[i] - j->Xv[0] * pu[i]) / w;
+        pvv[i] = (j->Xvv[i + 1] - j->Xvv[0] * p[i] - 2 * j->Xv[0] * pv[i]) / w;
+    }
+}
+
+int tg_surface_curvatures(const tg_surface *s, const double q[2], double *k1,
+                          double *k2)
+{
+    tg_jet j;
+    double p[3], pu[3], pv[3], puu[3], puv[3], pvv[3], n[3];
+    tg_surface_jet(s, q, &j);
+    if (!finite_point(j.X) || !tg_surface_normal(s, q, n))
+        return 0;
+    affine1(&j, p, pu, pv);
+    affine2(&j, p, pu, pv, puu, puv, pvv);
+    double E = dot3(pu, pu), F = dot3(pu, pv), G = dot3(pv, pv);
+    /* Second fundamental form against -n: positive where the surface bends
+     * away from n (the unit sphere with outward n has curvature +1). */
+    double L = -dot3(puu, n), M = -dot3(puv, n), N = -dot3(pvv, n);
+    double det = E * G - F * F;
+    if (!(det > 0))
+        return 0;
+    double K = (L * N - M * M) / det, H = (E * N - 2 * F * M + G * L) / (2 * det);
+    double disc = sqrt(fmax(H * H - K, 0));
+    *k1 = H - disc;
+    *k2 = H + disc;
+    return 1;
+}
+
+static int vanishes(const tg_surface *s, const tg_form *f, double q0)
+{
+    const double eps = 1e-12;
+    int proj = s->param[0].kind == TG_PARAM_PROJ;
+    if (f->kind == TG_FORM_AFFINE)
+        return 0;
+    if (proj) {
+        double r = fmod(q0, 3.14159265358979323846);
+        int at0 = fabs(r) < eps || fabs(r - 3.14159265358979323846) < eps;
+        int at90 = fabs(r - 1.57079632679489661923) < eps;
+        return f->kind == TG_FORM_T ? at0 : at90;
+    }
+    return f->kind == TG_FORM_T ? fabs(q0) < eps : fabs(q0 - 1) < eps;
+}
+
+tg_edge_kind tg_surface_edge(const tg_surface *s, double q0)
+{
+    int any = 0, survivors = 0, g = 0;
+    for (int i = 0; i < s->nforms; i++)
+        any |= vanishes(s, &s->forms[i], q0);
+    if (!any || s->param[1].kind != TG_PARAM_ANGLE)
+        return TG_EDGE_PLAIN;
+    for (int k = 0; k < s->nterms; k++) {
+        const tg_term *t = &s->terms[k];
+        int alive = 1;
+        for (int i = 0; i < s->nforms; i++)
+            if (t->e[i] && vanishes(s, &s->forms[i], q0))
+                alive = 0;
+        if (!alive)
+            continue;
+        survivors++;
+        if (t->pair)
+            g = tg_gcd(g, t->freq[1]);
+    }
+    if (!survivors)
+        return TG_EDGE_BAD;
+    if (g == 0)
+        return TG_EDGE_POINT;
+    if (g == 1)
+        return TG_EDGE_PLAIN;
+    return g == 2 && s->param[1].periodic ? TG_EDGE_FOLD : TG_EDGE_BAD;
+}

@@ -1,0 +1,14 @@
+/* nodes.h - arc-length placement of mesh nodes along one parameter. */
+#ifndef TG_NODES_H
+#define TG_NODES_H
+
+#include "toric.h"
+
+/* Fills nodes[0..n] with lo = nodes[0] < ... < nodes[n] = hi along parameter
+ * `axis` (0 or 1), the other parameter ranging over its whole domain.
+ * Returns 0, or -1 if the surface reaches infinity inside the range or
+ * memory runs out. */
+int tg_place_nodes(const tg_surface *s, int axis, double lo, double hi, int n,
+                   double *nodes);
+
+#endif

@@ -1,0 +1,709 @@
+/* shell.c - thickened solids from a surface mesh, and their safe thickness.
+ *
+ * Everything follows from the face list and the per-corner normals: no
+ * point is ever welded or compared by position. */
+#include "shell.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- small vector helpers ---------------------------------------------- */
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double a[3], const double b[3], double c[3])
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void sub3(const double a[3], const double b[3], double c[3])
+{
+    c[0] = a[0] - b[0];
+    c[1] = a[1] - b[1];
+    c[2] = a[2] - b[2];
+}
+
+/* Scales a to unit length; returns 0 (a untouched) when it is too short. */
+static int normalize3(double a[3])
+{
+    double l = sqrt(dot3(a, a));
+    if (!(l > 1e-12))
+        return 0;
+    a[0] /= l;
+    a[1] /= l;
+    a[2] /= l;
+    return 1;
+}
+
+/* ---- edges and vertex fans --------------------------------------------- */
+
+/* One face corner k of face f seen as the edge tri[k] -> tri[k+1]. */
+typedef struct {
+    uint32_t lo, hi, face, corner;
+} half_edge;
+
+static int cmp_half_edge(const void *pa, const void *pb)
+{
+    const half_edge *a = pa, *b = pb;
+    if (a->lo != b->lo)
+        return a->lo < b->lo ? -1 : 1;
+    if (a->hi != b->hi)
+        return a->hi < b->hi ? -1 : 1;
+    if (a->face != b->face)
+        return a->face < b->face ? -1 : 1;
+    return a->corner < b->corner ? -1 : a->corner > b->corner;
+}
+
+/* All face edges sorted by their unordered vertex pair, so the faces of one
+ * edge are adjacent.  NULL when memory runs out. */
+static half_edge *sorted_edges(const tg_mesh *m)
+{
+    size_t n = (size_t)m->nfaces * 3;
+    half_edge *e = malloc((n ? n : 1) * sizeof *e);
+    if (!e)
+        return NULL;
+    for (uint32_t f = 0; f < m->nfaces; f++)
+        for (uint32_t k = 0; k < 3; k++) {
+            uint32_t a = m->tri[3 * f + k], b = m->tri[3 * f + (k + 1) % 3];
+            half_edge *h = &e[3 * (size_t)f + k];
+            h->lo = a < b ? a : b;
+            h->hi = a < b ? b : a;
+            h->face = f;
+            h->corner = k;
+        }
+    qsort(e, n, sizeof *e, cmp_half_edge);
+    return e;
+}
+
+static uint32_t uf_find(uint32_t *parent, uint32_t x)
+{
+    while (parent[x] != x) {
+        parent[x] = parent[parent[x]];
+        x = parent[x];
+    }
+    return x;
+}
+
+static void uf_union(uint32_t *parent, uint32_t a, uint32_t b)
+{
+    a = uf_find(parent, a);
+    b = uf_find(parent, b);
+    if (a != b)
+        parent[a < b ? b : a] = a < b ? a : b;
+}
+
+/* Corner of face f at vertex v (f contains v). */
+static uint32_t corner_at(const tg_mesh *m, uint32_t f, uint32_t v)
+{
+    for (uint32_t k = 0; k < 3; k++)
+        if (m->tri[3 * f + k] == v)
+            return 3 * f + k;
+    return 3 * f;
+}
+
+/* Whether every edge has one or two faces and the faces around each vertex
+ * form one fan (edge-connected).  A vertex with two fans is a point where
+ * the surface touches itself (horn points of a whole horn cyclide).
+ * Returns 1 yes, 0 no, -1 out of memory. */
+static int fans_are_manifold(const tg_mesh *m, const half_edge *e)
+{
+    size_t n = (size_t)m->nfaces * 3;
+    uint32_t *parent = malloc((n ? n : 1) * sizeof *parent);
+    uint32_t *root = malloc((m->nverts ? m->nverts : 1) * sizeof *root);
+    int ok = 1;
+    if (!parent || !root) {
+        free(parent);
+        free(root);
+        return -1;
+    }
+    for (size_t i = 0; i < n; i++)
+        parent[i] = (uint32_t)i;
+    for (size_t i = 0; i < n;) {
+        size_t j = i + 1;
+        while (j < n && e[j].lo == e[i].lo && e[j].hi == e[i].hi)
+            j++;
+        if (j - i > 2)
+            ok = 0;
+        if (j - i == 2) {
+            uint32_t f = e[i].face, g = e[i + 1].face;
+            uf_union(parent, corner_at(m, f, e[i].lo), corner_at(m, g, e[i].lo));
+            uf_union(parent, corner_at(m, f, e[i].hi), corner_at(m, g, e[i].hi));
+        }
+        i = j;
+    }
+    for (uint32_t v = 0; v < m->nverts; v++)
+        root[v] = UINT32_MAX;
+    for (size_t c = 0; c < n && ok; c++) {
+        uint32_t v = m->tri[c], r = uf_find(parent, (uint32_t)c);
+        if (root[v] == UINT32_MAX)
+            root[v] = r;
+        else if (root[v] != r)
+            ok = 0;
+    }
+    free(parent);
+    free(root);
+    return ok;
+}
+
+static tg_shell_kind kind_of(const tg_topology *t, int manifold)
+{
+    if (!manifold || !t->manifold_edges)
+        return TG_SHELL_DISPLAY;
+    if (t->closed)
+        return t->orientable ? TG_SHELL_HOLLOW : TG_SHELL_DISPLAY;
+    return t->orientable ? TG_SHELL_SLAB : TG_SHELL_ONESIDED;
+}
+
+tg_shell_kind tg_shell_classify(const tg_mesh *m, const tg_topology *t)
+{
+    half_edge *e = sorted_edges(m);
+    int manifold = e ? fans_are_manifold(m, e) : 0;
+    free(e);
+    return kind_of(t, manifold == 1);
+}
+
+const char *tg_shell_kind_name(tg_shell_kind k)
+{
+    switch (k) {
+    case TG_SHELL_SLAB: return "slab";
+    case TG_SHELL_ONESIDED: return "one-sided";
+    case TG_SHELL_HOLLOW: return "hollow";
+    case TG_SHELL_DISPLAY: return "display";
+    }
+    return "display";
+}
+
+/* ---- offset directions and corner sides -------------------------------- */
+
+/* Reference normal of every vertex: the vertex normal, or where the vertex
+ * is singular (zero vnormal) the mean of its corner normals, which points
+ * along the axis of a cone point.  ref gets 3 per vertex. */
+static void reference_normals(const tg_mesh *m, double *ref)
+{
+    memset(ref, 0, (size_t)m->nverts * 3 * sizeof *ref);
+    for (size_t c = 0; c < (size_t)m->nfaces * 3; c++) {
+        const double *n = &m->normal[3 * (size_t)m->tri_attr[c]];
+        double *r = &ref[3 * (size_t)m->tri[c]];
+        r[0] += n[0];
+        r[1] += n[1];
+        r[2] += n[2];
+    }
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        double *r = &ref[3 * (size_t)v];
+        const double *vn = &m->vnormal[3 * (size_t)v];
+        if (dot3(vn, vn) > 0.25)
+            memcpy(r, vn, 3 * sizeof *r);
+        else if (!normalize3(r))
+            r[0] = r[1] = r[2] = 0;     /* fixed below from a corner */
+    }
+    for (size_t c = 0; c < (size_t)m->nfaces * 3; c++) {
+        double *r = &ref[3 * (size_t)m->tri[c]];
+        if (r[0] == 0 && r[1] == 0 && r[2] == 0)
+            memcpy(r, &m->normal[3 * (size_t)m->tri_attr[c]], 3 * sizeof *r);
+    }
+}
+
+/* Side of corner c: +1 when its normal agrees with the vertex reference. */
+static int corner_side(const tg_mesh *m, const double *ref, size_t c)
+{
+    const double *n = &m->normal[3 * (size_t)m->tri_attr[c]];
+    return dot3(n, &ref[3 * (size_t)m->tri[c]]) >= 0 ? 1 : -1;
+}
+
+/* Unit offset direction u of each vertex: the vertex normal where it has
+ * one; at a singular vertex the mean of its corner normals, each taken on
+ * its own side (for a cone apex: the axis). */
+static void offset_dirs(const tg_mesh *m, const double *ref, double *u)
+{
+    memset(u, 0, (size_t)m->nverts * 3 * sizeof *u);
+    for (size_t c = 0; c < (size_t)m->nfaces * 3; c++) {
+        const double *n = &m->normal[3 * (size_t)m->tri_attr[c]];
+        double s = corner_side(m, ref, c);
+        double *d = &u[3 * (size_t)m->tri[c]];
+        d[0] += s * n[0];
+        d[1] += s * n[1];
+        d[2] += s * n[2];
+    }
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        double *d = &u[3 * (size_t)v];
+        const double *vn = &m->vnormal[3 * (size_t)v];
+        if (dot3(vn, vn) > 0.25 || !normalize3(d))
+            memcpy(d, &ref[3 * (size_t)v], 3 * sizeof *d);
+    }
+}
+
+/* ---- the shell ---------------------------------------------------------- */
+
+void tg_shell_free(tg_shell *sh)
+{
+    free(sh->dir);
+    free(sh->tri);
+    memset(sh, 0, sizeof *sh);
+}
+
+static uint32_t point_of(const tg_shell *sh, uint32_t v, int side)
+{
+    return side > 0 ? v : sh->nverts + v;
+}
+
+/* Upper and lower sheet faces.  sides: per corner, +-1.  flip: the mesh
+ * faces run clockwise around the outward normal (HOLLOW only). */
+static void emit_sheets(tg_shell *sh, const tg_mesh *m, const signed char *sides,
+                        int flip)
+{
+    uint32_t nf = m->nfaces;
+    for (uint32_t f = 0; f < nf; f++) {
+        uint32_t *up = &sh->tri[3 * (size_t)f];
+        uint32_t *lo = &sh->tri[3 * ((size_t)nf + f)];
+        for (uint32_t k = 0; k < 3; k++) {
+            size_t c = 3 * (size_t)f + k;
+            uint32_t kk = flip ? 2 - k : k;
+            up[kk] = point_of(sh, m->tri[c], sides[c]);
+            lo[2 - kk] = point_of(sh, m->tri[c], -sides[c]);
+        }
+    }
+    sh->nsurf = nf;
+    sh->nsheet = 2 * nf;
+    sh->nfaces = 2 * nf;
+}
+
+/* A wall of two triangles along every boundary edge a -> b (the direction
+ * its face runs): the quad (a+, a-, b-, b+) closes the upper sheet's edge
+ * a+ -> b+ and the lower sheet's b- -> a-.  Walls come in face order. */
+static void emit_walls(tg_shell *sh, const tg_mesh *m, const signed char *sides,
+                       const half_edge *e)
+{
+    size_t n = (size_t)m->nfaces * 3;
+    for (size_t i = 0; i < n;) {
+        size_t j = i + 1;
+        while (j < n && e[j].lo == e[i].lo && e[j].hi == e[i].hi)
+            j++;
+        if (j - i == 1) {
+            size_t ca = 3 * (size_t)e[i].face + e[i].corner;
+            size_t cb = 3 * (size_t)e[i].face + (e[i].corner + 1) % 3;
+            uint32_t a = m->tri[ca], b = m->tri[cb];
+            uint32_t au = point_of(sh, a, sides[ca]), al = point_of(sh, a, -sides[ca]);
+            uint32_t bu = point_of(sh, b, sides[cb]), bl = point_of(sh, b, -sides[cb]);
+            uint32_t *w = &sh->tri[3 * (size_t)sh->nfaces];
+            /* parked at the position of the face's own edge; sorted below */
+            w[0] = au, w[1] = al, w[2] = bl;
+            w[3] = au, w[4] = bl, w[5] = bu;
+            sh->nfaces += 2;
+        }
+        i = j;
+    }
+}
+
+/* Walls were found in edge order; put them in face order so the output
+ * follows the mesh (deterministic either way, but local). */
+typedef struct {
+    uint32_t key, t[6];
+} wall_rec;
+
+static int cmp_wall(const void *pa, const void *pb)
+{
+    const wall_rec *a = pa, *b = pb;
+    return a->key < b->key ? -1 : a->key > b->key;
+}
+
+static int sort_walls(tg_shell *sh, const uint32_t *keys)
+{
+    uint32_t nw = (sh->nfaces - sh->nsheet) / 2;
+    wall_rec *w = malloc((nw ? nw : 1) * sizeof *w);
+    if (!w)
+        return -1;
+    for (uint32_t i = 0; i < nw; i++) {
+        w[i].key = keys[i];
+        memcpy(w[i].t, &sh->tri[3 * ((size_t)sh->nsheet + 2 * i)], sizeof w[i].t);
+    }
+    qsort(w, nw, sizeof *w, cmp_wall);
+    for (uint32_t i = 0; i < nw; i++)
+        memcpy(&sh->tri[3 * ((size_t)sh->nsheet + 2 * i)], w[i].t, sizeof w[i].t);
+    free(w);
+    return 0;
+}
+
+/* Face-order key (3 * face + corner) of each boundary edge, in edge order. */
+static uint32_t *wall_keys(const tg_mesh *m, const half_edge *e, uint32_t *count)
+{
+    size_t n = (size_t)m->nfaces * 3;
+    uint32_t *k = malloc((n ? n : 1) * sizeof *k), nk = 0;
+    if (!k)
+        return NULL;
+    for (size_t i = 0; i < n;) {
+        size_t j = i + 1;
+        while (j < n && e[j].lo == e[i].lo && e[j].hi == e[i].hi)
+            j++;
+        if (j - i == 1)
+            k[nk++] = 3 * e[i].face + e[i].corner;
+        i = j;
+    }
+    *count = nk;
+    return k;
+}
+
+static int check_faces(const tg_mesh *m, tg_diag *d)
+{
+    if (m->nverts == 0 || m->nfaces == 0) {
+        tg_diag_plain(d, "shell: empty mesh");
+        return -1;
+    }
+    if (m->nverts > UINT32_MAX / 2 - 1 || m->nfaces > UINT32_MAX / 8) {
+        tg_diag_plain(d, "shell: mesh too large");
+        return -1;
+    }
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        const uint32_t *t = &m->tri[3 * (size_t)f];
+        if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0] || t[0] >= m->nverts ||
+            t[1] >= m->nverts || t[2] >= m->nverts) {
+            tg_diag_plain(d, "shell: mesh face %lu is degenerate", (unsigned long)f);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* Corner sides: computed for one-sided and display shells; forced to +1 on
+ * two-sided ones, whose faces are oriented consistently already. */
+static signed char *make_sides(const tg_mesh *m, const double *ref, int two_sided)
+{
+    size_t n = (size_t)m->nfaces * 3;
+    signed char *s = malloc(n);
+    if (!s)
+        return NULL;
+    for (size_t c = 0; c < n; c++)
+        s[c] = (signed char)(two_sided ? 1 : corner_side(m, ref, c));
+    return s;
+}
+
+/* Offsets per unit thickness: +-1/2 for sheets either side of the surface;
+ * 0 outside and -1 (inward) for a hollow shell. */
+static void fill_dirs(tg_shell *sh, const double *u, int flip)
+{
+    double wp = 0.5, wm = 0.5;
+    if (sh->kind == TG_SHELL_HOLLOW)
+        wp = 0, wm = 1;
+    if (flip)
+        wp = -wp, wm = -wm;
+    for (uint32_t v = 0; v < sh->nverts; v++)
+        for (int i = 0; i < 3; i++) {
+            sh->dir[3 * (size_t)v + (size_t)i] = wp * u[3 * (size_t)v + (size_t)i];
+            sh->dir[3 * ((size_t)sh->nverts + v) + (size_t)i] =
+                -wm * u[3 * (size_t)v + (size_t)i];
+        }
+}
+
+int tg_shell_build(const tg_mesh *m, const tg_topology *t, tg_shell *sh,
+                   tg_diag *d)
+{
+    half_edge *e = NULL;
+    double *ref = NULL, *u = NULL;
+    signed char *sides = NULL;
+    uint32_t *keys = NULL, nkeys = 0;
+    int rc = -1, manifold, flip;
+
+    memset(sh, 0, sizeof *sh);
+    if (check_faces(m, d) != 0)
+        return -1;
+    e = sorted_edges(m);
+    ref = malloc((size_t)m->nverts * 3 * sizeof *ref);
+    u = malloc((size_t)m->nverts * 3 * sizeof *u);
+    if (!e || !ref || !u)
+        goto oom;
+    manifold = fans_are_manifold(m, e);
+    if (manifold < 0)
+        goto oom;
+    sh->kind = kind_of(t, manifold);
+    sh->nverts = m->nverts;
+    if ((sh->kind == TG_SHELL_SLAB || sh->kind == TG_SHELL_HOLLOW) && !t->oriented) {
+        tg_diag_plain(d, "shell: the mesh of a two-sided surface is not "
+                         "consistently oriented");
+        goto out;
+    }
+    /* a closed surface whose normals point inward: turn it outside out */
+    flip = sh->kind == TG_SHELL_HOLLOW && t->volume < 0;
+    reference_normals(m, ref);
+    offset_dirs(m, ref, u);
+    sides = make_sides(m, ref, sh->kind == TG_SHELL_SLAB || sh->kind == TG_SHELL_HOLLOW);
+    keys = wall_keys(m, e, &nkeys);
+    sh->dir = malloc((size_t)sh->nverts * 6 * sizeof *sh->dir);
+    sh->tri = malloc(((size_t)m->nfaces * 2 + (size_t)nkeys * 2) * 3 * sizeof *sh->tri);
+    if (!sides || !keys || !sh->dir || !sh->tri)
+        goto oom;
+    fill_dirs(sh, u, flip);
+    emit_sheets(sh, m, sides, flip);
+    if (sh->kind != TG_SHELL_HOLLOW) {
+        emit_walls(sh, m, sides, e);
+        if (sort_walls(sh, keys) != 0)
+            goto oom;
+    }
+    rc = 0;
+    goto out;
+oom:
+    tg_diag_plain(d, "shell: out of memory");
+out:
+    if (rc != 0)
+        tg_shell_free(sh);
+    free(e);
+    free(ref);
+    free(u);
+    free(sides);
+    free(keys);
+    return rc;
+}
+
+void tg_shell_point(const tg_shell *sh, const tg_mesh *m, uint32_t i,
+                    double scale, double thickness, double p[3])
+{
+    const double *b = &m->pos[3 * (size_t)(i % sh->nverts)];
+    const double *a = &sh->dir[3 * (size_t)i];
+    for (int k = 0; k < 3; k++)
+        p[k] = scale * b[k] + thickness * a[k];
+}
+
+/* ---- validity limits ---------------------------------------------------- */
+
+/* Smallest positive root of c0 + c1 x + c2 x^2 with c0 > 0; HUGE_VAL if
+ * none. */
+static double first_root(double c0, double c1, double c2)
+{
+    double best = HUGE_VAL;
+    if (fabs(c2) <= 1e-14 * (fabs(c0) + fabs(c1))) {
+        if (c1 < 0)
+            best = -c0 / c1;
+        return best;
+    }
+    double disc = c1 * c1 - 4 * c2 * c0;
+    if (disc < 0)
+        return best;
+    /* cancellation-free pair of roots */
+    double q = -0.5 * (c1 + (c1 >= 0 ? sqrt(disc) : -sqrt(disc)));
+    double r1 = q / c2, r2 = q != 0 ? c0 / q : HUGE_VAL;
+    if (r1 > 0 && r1 < best)
+        best = r1;
+    if (r2 > 0 && r2 < best)
+        best = r2;
+    return best;
+}
+
+double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m)
+{
+    double lim = HUGE_VAL;
+    for (uint32_t f = 0; f < sh->nsheet; f++) {
+        const uint32_t *t = &sh->tri[3 * (size_t)f];
+        double p[3][3], a[3][3], e1[3], e2[3], f1[3], f2[3], n0[3], x[3], y[3];
+        for (int k = 0; k < 3; k++) {
+            memcpy(p[k], &m->pos[3 * (size_t)(t[k] % sh->nverts)], sizeof p[k]);
+            memcpy(a[k], &sh->dir[3 * (size_t)t[k]], sizeof a[k]);
+        }
+        sub3(p[1], p[0], e1);
+        sub3(p[2], p[0], e2);
+        sub3(a[1], a[0], f1);
+        sub3(a[2], a[0], f2);
+        cross3(e1, e2, n0);
+        /* area vector of the offset face along n0: c0 + c1 h + c2 h^2 */
+        double c0 = dot3(n0, n0), c1, c2;
+        cross3(e1, f2, x);
+        cross3(f1, e2, y);
+        c1 = dot3(x, n0) + dot3(y, n0);
+        cross3(f1, f2, x);
+        c2 = dot3(x, n0);
+        if (c0 > 0) {
+            double r = first_root(c0, c1, c2);
+            if (r < lim)
+                lim = r;
+        }
+    }
+    return lim;
+}
+
+/* The quantity whose maximum limits the thickness at domain point q: the
+ * largest |k| for sheets on both sides, the largest k against the outward
+ * normal for a hollow shell.  sign orients the surface normal; 0 when the
+ * curvature does not exist at q. */
+static int bend(const tg_surface *s, const double q[2], double sign,
+                int hollow, double *out)
+{
+    double k1, k2;
+    if (!tg_surface_curvatures(s, q, &k1, &k2) || !isfinite(k1) || !isfinite(k2))
+        return 0;
+    if (hollow) {
+        k1 *= sign;
+        k2 *= sign;
+        *out = k1 > k2 ? k1 : k2;
+    } else {
+        *out = fabs(k1) > fabs(k2) ? fabs(k1) : fabs(k2);
+    }
+    return 1;
+}
+
+/* Whether q lies in the surface's domain (angles wrapped into it). */
+static int in_domain(const tg_surface *s, double q[2])
+{
+    for (int i = 0; i < 2; i++) {
+        const tg_param *p = &s->param[i];
+        double len = p->hi - p->lo;
+        if (p->periodic && len > 0) {
+            q[i] = p->lo + fmod(fmod(q[i] - p->lo, len) + len, len);
+        } else if (q[i] < p->lo || q[i] > p->hi) {
+            return 0;
+        }
+    }
+    if (s->standard) {
+        const tg_polygon *g = &s->poly;
+        for (int i = 0; i < g->n; i++) {
+            tg_lpt a = g->v[i], b = g->v[(i + 1) % g->n];
+            double c = (double)(b.x - a.x) * (q[1] - a.y) -
+                       (double)(b.y - a.y) * (q[0] - a.x);
+            if (c < 0)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* Pattern search for a local maximum of bend() from q0 (value v0) with
+ * initial steps h0[2]; returns the maximum found. */
+static double refine(const tg_surface *s, const double q0[2], double v0,
+                     const double h0[2], double sign, int hollow)
+{
+    static const int dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                   {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+    double q[2] = {q0[0], q0[1]}, h[2] = {h0[0], h0[1]}, best = v0;
+    for (int iter = 0; iter < 2000 && (h[0] > 1e-13 || h[1] > 1e-13); iter++) {
+        int moved = 0;
+        for (int k = 0; k < 8 && !moved; k++) {
+            double t[2] = {q[0] + dirs[k][0] * h[0], q[1] + dirs[k][1] * h[1]}, v;
+            if (in_domain(s, t) && bend(s, t, sign, hollow, &v) && v > best) {
+                best = v;
+                q[0] = t[0];
+                q[1] = t[1];
+                moved = 1;
+            }
+        }
+        if (!moved) {
+            h[0] *= 0.5;
+            h[1] *= 0.5;
+        }
+    }
+    return best;
+}
+
+enum { TG_REFINE_SEEDS = 16 };
+
+typedef struct {
+    uint32_t v;
+    double value, sign;
+} seed;
+
+/* Keeps the n best seeds (n <= TG_REFINE_SEEDS), sorted descending. */
+static int add_seed(seed *s, int n, seed x)
+{
+    int i;
+    if (n == TG_REFINE_SEEDS && !(x.value > s[n - 1].value))
+        return n;
+    if (n < TG_REFINE_SEEDS)
+        n++;
+    for (i = n - 1; i > 0 && s[i - 1].value < x.value; i--)
+        s[i] = s[i - 1];
+    s[i] = x;
+    return n;
+}
+
+/* Largest bend over the mesh vertices and, on surfaces without singular
+ * vertices, refined on the exact surface from the best vertices.  u: an
+ * outward (or just consistent) direction per vertex, to orient the exact
+ * normal. */
+static double max_bend(const tg_surface *s, const tg_mesh *m, const double *u,
+                       int hollow, int refine_it)
+{
+    seed seeds[TG_REFINE_SEEDS];
+    double best = 0, h[2];
+    int ns = 0;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        double n[3];
+        seed x;
+        const double *q = &m->vparam[2 * (size_t)v];
+        if ((m->vflags[v] & TG_VERT_SINGULAR) || !tg_surface_normal(s, q, n))
+            continue;
+        x.v = v;
+        x.sign = dot3(n, &u[3 * (size_t)v]) >= 0 ? 1 : -1;
+        if (!bend(s, q, x.sign, hollow, &x.value))
+            continue;
+        if (x.value > best)
+            best = x.value;
+        ns = add_seed(seeds, ns, x);
+    }
+    if (!refine_it)
+        return best;
+    for (int i = 0; i < 2; i++) {
+        double len = s->param[i].hi - s->param[i].lo;
+        int r = s->res[i] > 0 ? s->res[i] : 64;
+        h[i] = (len > 0 ? len : 1) / r;
+    }
+    for (int i = 0; i < ns; i++) {
+        double b = refine(s, &m->vparam[2 * (size_t)seeds[i].v], seeds[i].value,
+                          h, seeds[i].sign, hollow);
+        if (b > best)
+            best = b;
+    }
+    return best;
+}
+
+double tg_max_thickness(const tg_job *job, tg_shell_kind *kind, int *mesh_dependent)
+{
+    const tg_mesh *m = job->mesh;
+    tg_shell sh;
+    tg_diag d;
+    double *u;
+    int singular = 0;
+
+    memset(&d, 0, sizeof d);
+    if (kind)
+        *kind = TG_SHELL_DISPLAY;
+    if (mesh_dependent)
+        *mesh_dependent = 0;
+    if (!m || tg_shell_build(m, &job->topo, &sh, &d) != 0)
+        return 0;
+    if (kind)
+        *kind = sh.kind;
+    for (uint32_t v = 0; v < m->nverts; v++)
+        if (m->vflags[v] & TG_VERT_SINGULAR)
+            singular = 1;
+    if (mesh_dependent)
+        *mesh_dependent = singular;
+    /* a direction on the (v,+) side of each vertex, outward for HOLLOW */
+    u = malloc((size_t)m->nverts * 3 * sizeof *u);
+    if (!u) {
+        tg_shell_free(&sh);
+        return 0;
+    }
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        const double *a = &sh.dir[3 * ((size_t)m->nverts + v)];
+        for (int k = 0; k < 3; k++)
+            u[3 * (size_t)v + (size_t)k] = -a[k];   /* (v,-) is -w u */
+    }
+    int hollow = sh.kind == TG_SHELL_HOLLOW;
+    double b = max_bend(&job->surf, m, u, hollow, !singular);
+    double lim = b > 0 ? (hollow ? 1 : 2) / b : HUGE_VAL;
+    double flip = tg_shell_flip_limit(&sh, m);
+    if (flip < lim)
+        lim = flip;
+    if (!isfinite(lim)) {
+        /* flat and never turning over (a plane): bounded by the size */
+        double ext = 0;
+        for (int k = 0; k < 3; k++)
+            if (job->topo.bbox[3 + k] - job->topo.bbox[k] > ext)
+                ext = job->topo.bbox[3 + k] - job->topo.bbox[k];
+        lim = ext;
+    }
+    free(u);
+    tg_shell_free(&sh);
+    return lim;
+}

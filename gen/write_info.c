@@ -1,0 +1,109 @@
+/* write_info.c - the `info` report: one "key: value" line per fact. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "job.h"
+#include "shell.h"
+
+static void key_double(tg_out *o, const char *key, double x)
+{
+    tg_out_printf(o, "%s: ", key);
+    tg_out_double(o, x);
+    tg_out_str(o, "\n");
+}
+
+static void singular_vertices(tg_out *o, const tg_surface *s)
+{
+    int any = 0;
+    tg_out_str(o, "singular_vertices:");
+    for (int i = 0; i < s->poly.n; i++)
+        if (s->vinfo[i].theta_vol2 != 1) {
+            tg_out_printf(o, " (%d,%d):%d", s->vinfo[i].m.x, s->vinfo[i].m.y, s->vinfo[i].theta_vol2);
+            any = 1;
+        }
+    tg_out_str(o, any ? "\n" : " none\n");
+}
+
+static void normals(tg_out *o, const tg_surface *s)
+{
+    static const char *const role[] = {"auto", "t", "1-t", "z", "zbar", "w", "wbar"};
+    tg_out_str(o, "normals:");
+    for (int i = 0; i < s->nnormals; i++)
+        tg_out_printf(o, " (%d,%d):%s", s->nu[i].x, s->nu[i].y,
+                      s->standard ? "real" : role[s->nu_role[i]]);
+    tg_out_str(o, "\n");
+}
+
+static void domain(tg_out *o, const tg_surface *s)
+{
+    tg_out_str(o, "domain:");
+    for (int k = 0; k < 2; k++) {
+        const tg_param *p = &s->param[k];
+        if (p->kind == TG_PARAM_PROJ) {
+            tg_out_printf(o, " %s all", p->name);
+            continue;
+        }
+        if (p->kind == TG_PARAM_LATTICE) {
+            tg_out_str(o, k ? "" : " polygon");
+            continue;
+        }
+        tg_out_printf(o, " %s [", p->name);
+        tg_out_double(o, p->lo);
+        tg_out_str(o, ", ");
+        tg_out_double(o, p->hi);
+        tg_out_str(o, p->periodic ? ") periodic" : "]");
+    }
+    tg_out_str(o, "\n");
+}
+
+int tg_write_info(tg_out *o, const tg_job *job, tg_diag *d)
+{
+    const tg_surface *s = &job->surf;
+    const tg_topology *t = &job->topo;
+    char *par = malloc(65536);
+    if (!par) {
+        tg_diag_plain(d, "out of memory");
+        return -1;
+    }
+    tg_surface_describe(s, par, 65536);
+    tg_out_printf(o, "name: %s\n", s->name);
+    if (s->title[0])
+        tg_out_printf(o, "title: %s\n", s->title);
+    tg_out_printf(o, "structure: %s\n", s->standard ? "standard" : "involution");
+    tg_out_printf(o, "lattice_points: %d\n", s->nlattice);
+    tg_out_printf(o, "vol2: %d\n", s->vol2);
+    singular_vertices(o, s);
+    normals(o, s);
+    domain(o, s);
+    tg_out_printf(o, "parametrization: %s\n", par);
+    free(par);
+    tg_out_printf(o, "resolution: %dx%d\n", job->res[0], job->res[1]);
+    tg_out_printf(o, "vertices: %u\nfaces: %u\nedges: %u\n", t->vertices, t->faces, t->edges);
+    tg_out_printf(o, "euler: %ld\n", t->euler);
+    tg_out_printf(o, "boundary_components: %d\n", t->boundary_components);
+    tg_out_printf(o, "orientable: %s\n", t->orientable ? "yes" : "no");
+    tg_out_printf(o, "closed: %s\n", t->closed ? "yes" : "no");
+    tg_out_printf(o, "manifold_edges: %s\n", t->manifold_edges ? "yes" : "no");
+    tg_out_printf(o, "degenerate_faces: %u\n", t->degenerate_faces);
+    uint32_t sing = 0;
+    for (uint32_t v = 0; v < job->mesh->nverts; v++)
+        sing += (job->mesh->vflags[v] & TG_VERT_SINGULAR) != 0;
+    tg_out_printf(o, "singular_mesh_vertices: %u\n", sing);
+    key_double(o, "area", t->area);
+    if (t->closed && t->orientable)
+        key_double(o, "volume", t->volume);
+    tg_out_str(o, "bbox:");
+    for (int k = 0; k < 6; k++) {
+        tg_out_str(o, " ");
+        tg_out_double(o, t->bbox[k]);
+    }
+    tg_out_str(o, "\n");
+    tg_shell_kind kind;
+    int mesh_dependent = 0;
+    double limit = tg_max_thickness(job, &kind, &mesh_dependent);
+    tg_out_printf(o, "shell: %s\n", tg_shell_kind_name(kind));
+    key_double(o, "max_thickness", limit);
+    if (mesh_dependent)
+        tg_out_str(o, "max_thickness_note: singular vertices; the limit depends on the mesh\n");
+    return o->failed ? -1 : 0;
+}

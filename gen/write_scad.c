@@ -1,0 +1,338 @@
+/* write_scad.c - an OpenSCAD library file for one surface.
+ *
+ * Defines, prefixed toric_NAME:
+ *   module   toric_NAME(scale, thickness)       the solid (or display object)
+ *   function toric_NAME_vnf(scale, thickness)   [points, faces], BOSL2 VNF
+ *   function toric_NAME_max_thickness(scale)    the safe limit, exclusive
+ * The thickness is applied inside OpenSCAD from the base points and unit
+ * offset normals written here (points = scale * base +- thickness * dir,
+ * plain vector arithmetic, no per-point function calls), so changing it
+ * needs no rerun; the face lists are the shell's (shell.h) and know the
+ * topology.  Faces are triangles, clockwise seen from outside (OpenSCAD's
+ * order), one point or face per line.  Output is a pure function of the
+ * job: numbers through tg_out_double, no time stamps, no paths but the
+ * spec's file name. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "job.h"
+#include "shell.h"
+
+/* Largest m * 10^k <= x with m in a short list of round mantissas. */
+static double nice_below(double x)
+{
+    static const double mant[] = {8, 6, 5, 4, 3, 2.5, 2, 1.5, 1.2, 1};
+    double p;
+    if (!(x > 0) || !isfinite(x))
+        return 0;
+    p = pow(10, floor(log10(x)));
+    for (size_t i = 0; i < sizeof mant / sizeof mant[0]; i++)
+        if (mant[i] * p <= x * (1 + 1e-12))
+            return mant[i] * p;
+    return p;
+}
+
+/* Default scale: --scale when given (not 1), else a round factor that makes
+ * the largest extent about 60 units (mm). */
+static double default_scale(const tg_job *job)
+{
+    double ext = 0;
+    if (job->scale != 1 && job->scale > 0)
+        return job->scale;
+    for (int k = 0; k < 3; k++)
+        if (job->topo.bbox[3 + k] - job->topo.bbox[k] > ext)
+            ext = job->topo.bbox[3 + k] - job->topo.bbox[k];
+    return ext > 0 ? nice_below(60 / ext) : 1;
+}
+
+/* Default thickness: --thickness when given; a solid for closed surfaces
+ * and the bare surface for display; 1.2 mm for open ones, or less when
+ * that would pass half the safe limit. */
+static double default_thickness(const tg_job *job, tg_shell_kind kind, double lim)
+{
+    double t;
+    if (job->has_thickness)
+        return job->thickness;
+    if (kind == TG_SHELL_HOLLOW || kind == TG_SHELL_DISPLAY)
+        return 0;
+    t = nice_below(0.5 * lim);
+    return t < 1.2 ? t : 1.2;
+}
+
+/* Spec file name without directories: generated files never carry paths. */
+static const char *base_name(const char *path)
+{
+    const char *s = path ? strrchr(path, '/') : NULL;
+    return s ? s + 1 : path ? path : "";
+}
+
+/* The surface name as an OpenSCAD identifier part. */
+static void ident(char *out, size_t size, const char *name)
+{
+    size_t i;
+    for (i = 0; name[i] && i + 1 < size; i++) {
+        char c = name[i];
+        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                 (c >= '0' && c <= '9') || c == '_';
+        out[i] = ok ? c : '_';
+    }
+    out[i] = 0;
+}
+
+/* Text safe inside a // comment and an OpenSCAD string (no newline, quote
+ * or backslash). */
+static void put_plain(tg_out *o, const char *s)
+{
+    for (; *s; s++) {
+        char c = *s;
+        if (c == '\n' || c == '\r' || c == '"' || c == '\\')
+            c = ' ';
+        tg_out_bytes(o, &c, 1);
+    }
+}
+
+static void put_vec3(tg_out *o, const double *v)
+{
+    tg_out_str(o, "[");
+    tg_out_double(o, v[0]);
+    tg_out_str(o, ", ");
+    tg_out_double(o, v[1]);
+    tg_out_str(o, ", ");
+    tg_out_double(o, v[2]);
+    tg_out_str(o, "]");
+}
+
+/* function _toric_NAME_WHAT() = [ one vector per line ]; */
+static void put_vectors(tg_out *o, const char *id, const char *what,
+                        const double *v, uint32_t n)
+{
+    tg_out_printf(o, "\nfunction _toric_%s_%s() = [\n", id, what);
+    for (uint32_t i = 0; i < n; i++) {
+        put_vec3(o, &v[3 * (size_t)i]);
+        tg_out_str(o, i + 1 < n ? ",\n" : "\n");
+    }
+    tg_out_str(o, "];\n");
+}
+
+/* Faces lo .. hi of the shell, reversed to OpenSCAD's clockwise order;
+ * mod (nonzero) folds point indices into 0 .. mod-1. */
+static void put_faces(tg_out *o, const char *id, const char *what,
+                      const tg_shell *sh, uint32_t lo, uint32_t hi, uint32_t mod)
+{
+    tg_out_printf(o, "\nfunction _toric_%s_%s() = [\n", id, what);
+    for (uint32_t f = lo; f < hi; f++) {
+        const uint32_t *t = &sh->tri[3 * (size_t)f];
+        uint32_t a = t[0], b = t[2], c = t[1];
+        if (mod)
+            a %= mod, b %= mod, c %= mod;
+        tg_out_printf(o, "[%lu, %lu, %lu]%s\n", (unsigned long)a, (unsigned long)b,
+                      (unsigned long)c, f + 1 < hi ? "," : "");
+    }
+    tg_out_str(o, "];\n");
+}
+
+static const char *kind_text(tg_shell_kind k)
+{
+    switch (k) {
+    case TG_SHELL_SLAB:
+        return "// An open two-sided surface.  The solid is a slab: two offset sheets at\n"
+               "// +-thickness/2 along the unit normal, joined by a wall along every boundary\n"
+               "// curve.  Needs 0 < thickness < toric_@_max_thickness(scale).\n";
+    case TG_SHELL_ONESIDED:
+        return "// An open one-sided surface (Moebius strip).  Its two offset sheets at\n"
+               "// +-thickness/2 form one surface: the sheet above the core at phi + pi is the\n"
+               "// sheet below it at phi, and they are glued there; one wall runs along the\n"
+               "// boundary.  The solid's boundary is a torus.\n"
+               "// Needs 0 < thickness < toric_@_max_thickness(scale).\n";
+    case TG_SHELL_HOLLOW:
+        return "// A closed surface.  thickness = 0 gives the solid it bounds; thickness > 0 a\n"
+               "// hollow shell: the surface outside and an inner wall offset inward by\n"
+               "// thickness (two shells).  Needs 0 <= thickness < toric_@_max_thickness(scale).\n";
+    case TG_SHELL_DISPLAY:
+        return "// NOT PRINTABLE AS A SOLID: this surface crosses or touches itself, so no\n"
+               "// polyhedron of it bounds a solid (a full render will fail).  For display only:\n"
+               "// thickness = 0 is the bare surface, thickness > 0 two offset sheets at\n"
+               "// +-thickness/2 (they cross where the surface does); limit\n"
+               "// toric_@_max_thickness(scale).\n";
+    }
+    return "";
+}
+
+/* text with every '@' replaced by id. */
+static void put_with_id(tg_out *o, const char *text, const char *id)
+{
+    for (const char *at; (at = strchr(text, '@')) != NULL; text = at + 1) {
+        tg_out_bytes(o, text, (size_t)(at - text));
+        tg_out_str(o, id);
+    }
+    tg_out_str(o, text);
+}
+
+static void put_header(tg_out *o, const tg_job *job, const char *id,
+                       const tg_shell *sh, double lim, double s, double t,
+                       int mesh_dep)
+{
+    char desc[1024];
+    tg_out_printf(o, "// %s.scad - ", id);
+    put_plain(o, job->surf.title[0] ? job->surf.title : job->surf.name);
+    tg_out_str(o, "\n// OpenSCAD library written by toricgen from ");
+    put_plain(o, base_name(job->spec_path));
+    tg_out_str(o, "; regenerate rather than edit.\n//\n// Usage:\n");
+    tg_out_printf(o, "//   use <%s.scad>\n//   toric_%s(scale = ", id, id);
+    tg_out_double(o, s);
+    tg_out_str(o, ", thickness = ");
+    tg_out_double(o, t);
+    tg_out_printf(o, ");\n//   vnf = toric_%s_vnf(scale, thickness);  // [points, faces], BOSL2 VNF\n", id);
+    tg_out_printf(o, "//   echo(toric_%s_max_thickness(scale));\n//\n", id);
+    tg_out_str(o, "// scale multiplies the paper's coordinates; thickness is in the scaled units\n"
+                  "// (mm).  Faces are clockwise seen from outside.\n");
+    put_with_id(o, kind_text(sh->kind), id);
+    tg_out_str(o, "// Safe thickness: no offset may reach the smallest principal radius of\n"
+                  "// curvature on the side it goes to; at scale 1 the limit is ");
+    tg_out_double(o, lim);
+    tg_out_str(o, mesh_dep ? ".\n// The surface has singular points (curvature unbounded there), so the limit is\n"
+                             "// taken at the mesh vertices and holds for this mesh only.\n"
+                           : ".\n");
+    tg_surface_describe(&job->surf, desc, sizeof desc);
+    tg_out_str(o, "//\n// Surface: ");
+    put_plain(o, desc);
+    tg_out_printf(o, "\n// Mesh: %lu vertices, %lu triangles, euler %ld, %d boundary curve(s), %s.\n",
+                  (unsigned long)job->topo.vertices, (unsigned long)job->topo.faces,
+                  job->topo.euler, job->topo.boundary_components,
+                  job->topo.orientable ? "orientable" : "one-sided");
+    tg_out_printf(o, "// Solid: %lu points, %lu triangles (%s).\n",
+                  (unsigned long)(2 * sh->nverts), (unsigned long)sh->nfaces,
+                  tg_shell_kind_name(sh->kind));
+}
+
+/* The assert guarding the safe range; lo_ok: thickness 0 allowed. */
+static void put_assert(tg_out *o, const char *id, int lo_ok)
+{
+    tg_out_str(o, "    assert(is_num(scale) && scale > 0,\n");
+    tg_out_printf(o, "           str(\"toric_%s: scale = \", scale, \" must be a positive number\"))\n", id);
+    tg_out_printf(o, "    assert(is_num(thickness) && thickness %s 0 && thickness < toric_%s_max_thickness(scale),\n",
+                  lo_ok ? ">=" : ">", id);
+    tg_out_printf(o, "           str(\"toric_%s: thickness = \", thickness, \" is outside the safe range %s\",\n"
+                     "               toric_%s_max_thickness(scale), \" at scale = \", scale,\n"
+                     "               \" (the offset would reach the smallest radius of curvature)\"))\n",
+                  id, lo_ok ? "0 <= thickness < " : "0 < thickness < ", id);
+}
+
+static void put_code(tg_out *o, const char *id, const tg_shell *sh, double lim,
+                     double s, double t)
+{
+    tg_out_printf(o, "\n// Safe thickness at scale 1 (exclusive); multiply by scale.\n"
+                     "toric_%s_max_thickness = ", id);
+    tg_out_double(o, lim);
+    tg_out_printf(o, ";\n\nfunction toric_%s_max_thickness(scale = ", id);
+    tg_out_double(o, s);
+    tg_out_printf(o, ") = scale * toric_%s_max_thickness;\n", id);
+
+    tg_out_printf(o, "\nmodule toric_%s(scale = ", id);
+    tg_out_double(o, s);
+    tg_out_str(o, ", thickness = ");
+    tg_out_double(o, t);
+    tg_out_printf(o, ") {\n    vnf = toric_%s_vnf(scale, thickness);\n", id);
+    if (sh->kind == TG_SHELL_DISPLAY)
+        tg_out_printf(o, "    echo(\"toric_%s: crosses itself; for display only, not printable as a solid\");\n", id);
+    tg_out_str(o, "    polyhedron(points = vnf[0], faces = vnf[1], convexity = 10);\n}\n");
+
+    tg_out_printf(o, "\nfunction toric_%s_vnf(scale = ", id);
+    tg_out_double(o, s);
+    tg_out_str(o, ", thickness = ");
+    tg_out_double(o, t);
+    tg_out_str(o, ") =\n");
+    put_assert(o, id, sh->kind == TG_SHELL_HOLLOW || sh->kind == TG_SHELL_DISPLAY);
+    tg_out_printf(o, "    let (b = scale * _toric_%s_points())\n", id);
+    switch (sh->kind) {
+    case TG_SHELL_HOLLOW:
+        tg_out_printf(o, "    thickness == 0 ? [b, _toric_%s_faces_outer()]\n"
+                         "    : [concat(b, b - thickness * _toric_%s_normals()),\n"
+                         "       concat(_toric_%s_faces_outer(), _toric_%s_faces_inner())];\n",
+                      id, id, id, id);
+        break;
+    case TG_SHELL_DISPLAY:
+        tg_out_printf(o, "    let (u = (thickness / 2) * _toric_%s_normals())\n"
+                         "    thickness == 0 ? [b, _toric_%s_faces_surface()]\n"
+                         "    : [concat(b + u, b - u), _toric_%s_faces()];\n", id, id, id);
+        break;
+    default:
+        tg_out_printf(o, "    let (u = (thickness / 2) * _toric_%s_normals())\n"
+                         "    [concat(b + u, b - u), _toric_%s_faces()];\n", id, id);
+        break;
+    }
+}
+
+/* Unit offset normal per vertex, recovered from the shell's (v,-) offset
+ * (which is -w u with w = 1/2, or 1 for a hollow shell). */
+static void put_normals(tg_out *o, const char *id, const tg_shell *sh)
+{
+    double w = sh->kind == TG_SHELL_HOLLOW ? 1 : 0.5;
+    tg_out_printf(o, "\nfunction _toric_%s_normals() = [\n", id);
+    for (uint32_t v = 0; v < sh->nverts; v++) {
+        const double *a = &sh->dir[3 * ((size_t)sh->nverts + v)];
+        double u[3] = {-a[0] / w, -a[1] / w, -a[2] / w};
+        put_vec3(o, u);
+        tg_out_str(o, v + 1 < sh->nverts ? ",\n" : "\n");
+    }
+    tg_out_str(o, "];\n");
+}
+
+static int check_range(const tg_job *job, tg_shell_kind kind, double lim, tg_diag *d)
+{
+    double t = job->thickness;
+    int lo_ok = kind == TG_SHELL_HOLLOW || kind == TG_SHELL_DISPLAY;
+    if (!job->has_thickness)
+        return 0;
+    if (isfinite(t) && (t > 0 || (lo_ok && t == 0)) && t < lim)
+        return 0;
+    char a[32], b[32];
+    tg_diag_plain(d, "--thickness %s is outside the safe range %s%s for this scale",
+                  tg_fmt_double(a, t), lo_ok ? "0 <= thickness < " : "0 < thickness < ",
+                  tg_fmt_double(b, lim));
+    return -1;
+}
+
+int tg_write_scad(tg_out *o, const tg_job *job, tg_diag *d)
+{
+    const tg_mesh *m = job->mesh;
+    tg_shell sh;
+    tg_shell_kind kind;
+    char id[TG_NAME_LEN];
+    int mesh_dep;
+    double lim, s, t;
+
+    if (!m) {
+        tg_diag_plain(d, "scad: no mesh");
+        return -1;
+    }
+    if (tg_shell_build(m, &job->topo, &sh, d) != 0)
+        return -1;
+    lim = tg_max_thickness(job, &kind, &mesh_dep);
+    s = default_scale(job);
+    t = default_thickness(job, sh.kind, s * lim);
+    if (check_range(job, sh.kind, s * lim, d) != 0) {
+        tg_shell_free(&sh);
+        return -1;
+    }
+    ident(id, sizeof id, job->surf.name);
+    put_header(o, job, id, &sh, lim, s, t, mesh_dep);
+    put_code(o, id, &sh, lim, s, t);
+    put_vectors(o, id, "points", m->pos, m->nverts);
+    put_normals(o, id, &sh);
+    if (sh.kind == TG_SHELL_HOLLOW) {
+        put_faces(o, id, "faces_outer", &sh, 0, sh.nsurf, 0);
+        put_faces(o, id, "faces_inner", &sh, sh.nsurf, sh.nsheet, 0);
+    } else {
+        if (sh.kind == TG_SHELL_DISPLAY)
+            put_faces(o, id, "faces_surface", &sh, 0, sh.nsurf, sh.nverts);
+        put_faces(o, id, "faces", &sh, 0, sh.nfaces, 0);
+    }
+    tg_shell_free(&sh);
+    if (o->failed) {
+        tg_diag_plain(d, "scad: write failed");
+        return -1;
+    }
+    return 0;
+}

@@ -1,0 +1,399 @@
+/* write_scene.c - a complete POV-Ray scene from a template.
+ *
+ * Reads TEMPLATE_DIR/NAME.pov (NAME from --template, default "studio") and
+ * copies it with every placeholder @KEY@ replaced:
+ *
+ *   @NAME@        spec name              @TITLE@     title (safe in a string)
+ *   @OBJECT@      Toric_NAME, the mesh   @MESH@      the whole include file
+ *   @MIN@ @MAX@   bounding box, POV-Ray coordinates <x, z, y>
+ *   @CLOSED@ @ORIENTABLE@                0 or 1
+ *   @ISO_U@ @ISO_V@   iso-parameter intervals along u and v
+ *   @NPOINTS@ @POINTS@  finite control points: count, POV-Ray array
+ *   @NNET@ @NET@      control-net edges: count, array[n][2] of point indices
+ *   @FILE:NAME@   the text of TEMPLATE_DIR/NAME, placeholders replaced
+ *                 (one level: no @FILE@ inside it)
+ *   @@            a single '@'
+ *
+ * Everything else, including POV-Ray's own #if/#declare, is copied as it is,
+ * so a template is an ordinary scene file.  An unknown or unterminated
+ * placeholder is an error at its template line and column.  No other
+ * template logic: choices a user may change (view, control net) are POV-Ray
+ * variables the template declares with #ifndef. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "job.h"
+
+enum { MAX_TEMPLATE = 1 << 20, MAX_KEY = 64 };
+
+typedef struct {
+    const tg_job *job;
+    const char *dir;
+    char object[96];
+    tg_diag *d;
+} scene_ctx;
+
+/* Copies the first error of a template-local diagnostic into d. */
+static void template_error(tg_diag *d, const char *path, int line, int col,
+                           const char *msg, const char *key)
+{
+    tg_diag local;
+    memset(&local, 0, sizeof local);
+    snprintf(local.file, sizeof local.file, "%s", path);
+    tg_diag_at(&local, (tg_loc){line, col}, "%s%s%s", msg, key ? key : "",
+               key ? "@" : "");
+    if (!d->set)
+        *d = local;
+}
+
+/* Reads a whole template file into a NUL-terminated buffer (caller frees). */
+static char *read_template(const char *path, tg_diag *d)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        tg_diag_plain(d, "cannot read template %s: %s", path, strerror(errno));
+        return NULL;
+    }
+    char *buf = malloc(MAX_TEMPLATE + 1);
+    size_t n = buf ? fread(buf, 1, MAX_TEMPLATE + 1, f) : 0;
+    int bad = !buf || ferror(f);
+    fclose(f);
+    if (bad || n > MAX_TEMPLATE) {
+        tg_diag_plain(d, "cannot read template %s: %s", path,
+                      bad ? "read error" : "larger than 1 MiB");
+        free(buf);
+        return NULL;
+    }
+    buf[n] = 0;
+    return buf;
+}
+
+static void pov_ident(char *buf, size_t size, const char *name)
+{
+    size_t n = (size_t)snprintf(buf, size, "Toric_%s", name);
+    if (n >= size)
+        n = size - 1;
+    for (size_t i = 6; i < n; i++) {
+        char c = buf[i];
+        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                 (c >= '0' && c <= '9') || c == '_';
+        if (!ok)
+            buf[i] = '_';
+    }
+}
+
+/* Paper point p (already affine) as <x, z, y>, scaled. */
+static void put_point(tg_out *o, const double p[3], double scale)
+{
+    tg_out_str(o, "<");
+    tg_out_double(o, p[0] * scale);
+    tg_out_str(o, ", ");
+    tg_out_double(o, p[2] * scale);
+    tg_out_str(o, ", ");
+    tg_out_double(o, p[1] * scale);
+    tg_out_str(o, ">");
+}
+
+/* --- control points and net ------------------------------------------- */
+
+/* One control point per lattice point: P_m for a real term, P^c at m and
+ * P^s at c(m) for a conjugate pair.  Finite when its weight is not
+ * negligible against the point. */
+typedef struct {
+    tg_lpt m;
+    double p[3];
+    int finite;
+} ctl_point;
+
+static int homog_to_affine(const double h[4], double p[3])
+{
+    double len = fabs(h[0]) + fabs(h[1]) + fabs(h[2]) + fabs(h[3]);
+    if (!(fabs(h[0]) > 1e-12 * len))
+        return 0;
+    for (int i = 0; i < 3; i++)
+        p[i] = h[i + 1] / h[0];
+    return 1;
+}
+
+/* Returns the number of entries written to pts (at most 2 per term). */
+static int collect_points(const tg_surface *s, ctl_point *pts)
+{
+    int n = 0;
+    for (int i = 0; i < s->nterms; i++) {
+        const tg_term *t = &s->terms[i];
+        pts[n].m = t->m;
+        pts[n].finite = homog_to_affine(t->pc, pts[n].p);
+        n++;
+        if (t->pair) {
+            pts[n].m = t->m2;
+            pts[n].finite = homog_to_affine(t->ps, pts[n].p);
+            n++;
+        }
+    }
+    return n;
+}
+
+/* Index among the finite points of the point at lattice point m, or -1. */
+static int finite_index(const ctl_point *pts, int n, tg_lpt m)
+{
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+        if (pts[i].finite && tg_lpt_eq(pts[i].m, m))
+            return k;
+        k += pts[i].finite;
+    }
+    return -1;
+}
+
+/* Net directions: the lattice axes and the polygon's edge directions,
+ * primitive and pointing right (or up).  Returns the count. */
+static int net_directions(const tg_polygon *poly, tg_lpt *dir, int max)
+{
+    int n = 0;
+    dir[n++] = (tg_lpt){1, 0};
+    dir[n++] = (tg_lpt){0, 1};
+    for (int i = 0; i < poly->n && n < max; i++) {
+        tg_lpt a = poly->v[i], b = poly->v[(i + 1) % poly->n];
+        int dx = b.x - a.x, dy = b.y - a.y, g = tg_gcd(dx, dy);
+        if (g == 0)
+            continue;
+        dx /= g;
+        dy /= g;
+        if (dx < 0 || (dx == 0 && dy < 0)) {
+            dx = -dx;
+            dy = -dy;
+        }
+        int seen = 0;
+        for (int k = 0; k < n; k++)
+            seen |= dir[k].x == dx && dir[k].y == dy;
+        if (!seen)
+            dir[n++] = (tg_lpt){dx, dy};
+    }
+    return n;
+}
+
+/* Writes the control points (want_net = 0) or the net edges (1), either as
+ * the count (count_only) or as a POV-Ray array.  Empty arrays are written
+ * with one dummy entry, since POV-Ray has no empty array literal. */
+static void put_control(tg_out *o, const tg_job *job, int want_net,
+                        int count_only)
+{
+    const tg_surface *s = &job->surf;
+    ctl_point *pts = malloc(sizeof *pts * (2 * (size_t)s->nterms + 1));
+    if (!pts) {
+        o->failed = 1;
+        return;
+    }
+    int n = collect_points(s, pts), nfinite = 0;
+    for (int i = 0; i < n; i++)
+        nfinite += pts[i].finite;
+    tg_lpt dir[TG_MAX_POLY + 2];
+    int ndir = net_directions(&s->poly, dir, TG_MAX_POLY + 2);
+    int count = want_net ? 0 : nfinite;
+    if (count_only && !want_net) {
+        tg_out_printf(o, "%d", count);
+        free(pts);
+        return;
+    }
+    /* Edges: both ends finite, ends one primitive step apart. */
+    tg_membuf edges = {NULL, 0, 0};
+    tg_out eo = {tg_membuf_write, &edges, 0};
+    for (int i = 0; want_net && i < n; i++) {
+        if (!pts[i].finite)
+            continue;
+        int a = finite_index(pts, n, pts[i].m);
+        for (int k = 0; k < ndir; k++) {
+            tg_lpt q = {pts[i].m.x + dir[k].x, pts[i].m.y + dir[k].y};
+            int b = finite_index(pts, n, q);
+            if (b < 0)
+                continue;
+            tg_out_printf(&eo, "%s{%d, %d}", count ? ", " : "", a, b);
+            count++;
+        }
+    }
+    if (count_only)
+        tg_out_printf(o, "%d", count);
+    else if (want_net)
+        tg_out_printf(o, "array[%d][2] { %s }", count ? count : 1,
+                      count ? edges.data : "{0, 0}");
+    else {
+        tg_out_printf(o, "array[%d] { ", count ? count : 1);
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            if (!pts[i].finite)
+                continue;
+            tg_out_str(o, k++ ? ", " : "");
+            put_point(o, pts[i].p, job->scale);
+        }
+        tg_out_str(o, count ? " }" : "<0, 0, 0> }");
+    }
+    if (eo.failed)
+        o->failed = 1;
+    tg_membuf_free(&edges);
+    free(pts);
+}
+
+/* Iso-parameter intervals for one parameter: every 15 degrees on an angle
+ * (psi covers the projective line in pi), 8 across a t-range, 3 per lattice
+ * unit on a polygon. */
+static int iso_count(const tg_param *p)
+{
+    double len = p->hi - p->lo;
+    int n;
+    switch (p->kind) {
+    case TG_PARAM_ANGLE:
+    case TG_PARAM_PROJ:
+        n = (int)floor(len / (3.14159265358979323846 / 12) + 0.5);
+        break;
+    case TG_PARAM_LATTICE:
+        n = (int)floor(3 * len + 0.5);
+        break;
+    default:
+        n = 8;
+        break;
+    }
+    return n < 1 ? 1 : n;
+}
+
+/* --- substitution ----------------------------------------------------- */
+
+static int expand(tg_out *o, scene_ctx *c, const char *path, const char *text,
+                  int depth);
+
+/* Title with the characters that would end or escape a POV-Ray string
+ * replaced. */
+static void put_title(tg_out *o, const char *s)
+{
+    for (; *s; s++) {
+        char ch = (*s == '"' || *s == '\\' || *s == '\n' || *s == '\r') ? '\'' : *s;
+        tg_out_bytes(o, &ch, 1);
+    }
+}
+
+static void put_bbox(tg_out *o, const tg_job *job, int max)
+{
+    const double *b = job->topo.bbox + (max ? 3 : 0);
+    put_point(o, b, job->scale);
+}
+
+/* Writes the value of one placeholder; returns 0, or -1 if key is
+ * unknown (d untouched) or an inserted file fails (d set). */
+static int put_key(tg_out *o, scene_ctx *c, const char *key, int depth)
+{
+    const tg_job *job = c->job;
+    if (!strcmp(key, "NAME"))
+        tg_out_str(o, c->object + 6);
+    else if (!strcmp(key, "TITLE"))
+        put_title(o, job->surf.title);
+    else if (!strcmp(key, "OBJECT"))
+        tg_out_str(o, c->object);
+    else if (!strcmp(key, "MESH"))
+        return tg_write_pov(o, job, c->d);
+    else if (!strcmp(key, "MIN") || !strcmp(key, "MAX"))
+        put_bbox(o, job, key[1] == 'A');
+    else if (!strcmp(key, "CLOSED"))
+        tg_out_printf(o, "%d", job->topo.closed ? 1 : 0);
+    else if (!strcmp(key, "ORIENTABLE"))
+        tg_out_printf(o, "%d", job->topo.orientable ? 1 : 0);
+    else if (!strcmp(key, "ISO_U") || !strcmp(key, "ISO_V"))
+        tg_out_printf(o, "%d", iso_count(&job->surf.param[key[4] == 'V']));
+    else if (!strcmp(key, "NPOINTS") || !strcmp(key, "POINTS"))
+        put_control(o, job, 0, key[0] == 'N');
+    else if (!strcmp(key, "NNET") || !strcmp(key, "NET"))
+        put_control(o, job, 1, key[1] == 'N');
+    else if (!strncmp(key, "FILE:", 5) && depth == 0) {
+        char path[4200];
+        const char *name = key + 5;
+        if (!name[0] || strchr(name, '/') || name[0] == '.')
+            return -1;
+        snprintf(path, sizeof path, "%s/%s", c->dir, name);
+        char *text = read_template(path, c->d);
+        if (!text)
+            return -1;
+        int rc = expand(o, c, path, text, depth + 1);
+        free(text);
+        return rc;
+    } else
+        return -1;
+    return 0;
+}
+
+/* Copies text to o, replacing placeholders.  Returns 0 or -1 with d set. */
+static int expand(tg_out *o, scene_ctx *c, const char *path, const char *text,
+                  int depth)
+{
+    int line = 1, col = 1;
+    const char *p = text;
+    while (*p) {
+        const char *at = strchr(p, '@');
+        const char *stop = at ? at : p + strlen(p);
+        for (const char *q = p; q < stop; q++, col++)
+            if (*q == '\n') {
+                line++;
+                col = 0;
+            }
+        tg_out_bytes(o, p, (size_t)(stop - p));
+        if (!at)
+            break;
+        const char *end = strchr(at + 1, '@');
+        const char *nl = strchr(at + 1, '\n');
+        if (!end || (nl && nl < end) || end - at - 1 >= MAX_KEY) {
+            template_error(c->d, path, line, col, "unterminated placeholder", NULL);
+            return -1;
+        }
+        char key[MAX_KEY];
+        memcpy(key, at + 1, (size_t)(end - at - 1));
+        key[end - at - 1] = 0;
+        if (!key[0])
+            tg_out_str(o, "@");
+        else if (put_key(o, c, key, depth) != 0) {
+            if (!c->d->set)
+                template_error(c->d, path, line, col, "unknown placeholder @", key);
+            return -1;
+        }
+        col += (int)(end - at) + 1;
+        p = end + 1;
+    }
+    return 0;
+}
+
+/* A template name is a plain file name: letters, digits, '_' and '-'. */
+static int plain_name(const char *s)
+{
+    if (!*s)
+        return 0;
+    for (; *s; s++)
+        if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') ||
+              (*s >= '0' && *s <= '9') || *s == '_' || *s == '-'))
+            return 0;
+    return 1;
+}
+
+int tg_write_scene(tg_out *o, const tg_job *job, tg_diag *d)
+{
+    scene_ctx c;
+    const char *name = job->template_name ? job->template_name : "studio";
+    char path[4200];
+    c.job = job;
+    c.dir = job->template_dir ? job->template_dir : "templates";
+    c.d = d;
+    pov_ident(c.object, sizeof c.object, job->surf.name);
+    if (!plain_name(name)) {
+        tg_diag_plain(d, "bad template name '%s' (letters, digits, '_', '-')", name);
+        return -1;
+    }
+    snprintf(path, sizeof path, "%s/%s.pov", c.dir, name);
+    char *text = read_template(path, d);
+    if (!text)
+        return -1;
+    int rc = expand(o, &c, path, text, 0);
+    free(text);
+    if (rc == 0 && o->failed) {
+        tg_diag_plain(d, "scene: write failed");
+        rc = -1;
+    }
+    return rc;
+}
