@@ -480,6 +480,13 @@ static double first_root(double c0, double c1, double c2)
         return best;
     }
     double disc = c1 * c1 - 4 * c2 * c0;
+    if (fabs(disc) <= 1e-12 * c1 * c1) {
+        /* a double root: the face shrinks to a segment or point and grows
+         * again (the sphere's inner sheet at h = 1); rounding would move it
+         * by sqrt(eps), so take the vertex of the parabola */
+        double r = -c1 / (2 * c2);
+        return r > 0 ? r : best;
+    }
     if (disc < 0)
         return best;
     /* cancellation-free pair of roots */
@@ -523,6 +530,52 @@ double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m)
     return lim;
 }
 
+/* Principal curvatures k1 <= k2 at q and the unit normal n = p_u x p_v /
+ * |..|, k > 0 where the surface bends away from n (as in
+ * tg_surface_curvatures).  Computed in an orthonormal tangent frame, so the
+ * eigenvalues of the symmetric shape operator come without the sqrt(H^2-K)
+ * cancellation that costs half the digits at umbilics (sphere, pear poles).
+ * Returns 0 where the normal does not exist or the point is at infinity. */
+static int principal(const tg_surface *s, const double q[2], double n[3],
+                     double *k1, double *k2)
+{
+    tg_jet j;
+    double p[3], pu[3], pv[3], puu[3], puv[3], pvv[3], w;
+    tg_surface_jet(s, q, &j);
+    w = j.X[0];
+    if (!(fabs(w) > 1e-14 * (fabs(j.X[1]) + fabs(j.X[2]) + fabs(j.X[3]))))
+        return 0;
+    /* affine point from x = w p: p_u = (x_u - p w_u) / w and so on */
+    for (int i = 0; i < 3; i++) {
+        p[i] = j.X[i + 1] / w;
+        pu[i] = (j.Xu[i + 1] - p[i] * j.Xu[0]) / w;
+        pv[i] = (j.Xv[i + 1] - p[i] * j.Xv[0]) / w;
+    }
+    for (int i = 0; i < 3; i++) {
+        puu[i] = (j.Xuu[i + 1] - 2 * pu[i] * j.Xu[0] - p[i] * j.Xuu[0]) / w;
+        puv[i] = (j.Xuv[i + 1] - pu[i] * j.Xv[0] - pv[i] * j.Xu[0] - p[i] * j.Xuv[0]) / w;
+        pvv[i] = (j.Xvv[i + 1] - 2 * pv[i] * j.Xv[0] - p[i] * j.Xvv[0]) / w;
+    }
+    cross3(pu, pv, n);
+    double a = sqrt(dot3(pu, pu));
+    if (!normalize3(n) || !(a > 0))
+        return 0;
+    /* p_u = a e1, p_v = b e1 + c e2 */
+    double b = dot3(pv, pu) / a, c2 = dot3(pv, pv) - b * b;
+    if (!(c2 > 0))
+        return 0;
+    double c = sqrt(c2);
+    double L = -dot3(puu, n), M = -dot3(puv, n), N = -dot3(pvv, n);
+    /* shape operator in the frame: J^-T [L M; M N] J^-1, J = [a b; 0 c] */
+    double s11 = L / (a * a);
+    double s12 = (M - L * b / a) / (a * c);
+    double s22 = (N - 2 * M * b / a + L * b * b / (a * a)) / (c * c);
+    double mid = 0.5 * (s11 + s22), rad = hypot(0.5 * (s11 - s22), s12);
+    *k1 = mid - rad;
+    *k2 = mid + rad;
+    return isfinite(*k1) && isfinite(*k2);
+}
+
 /* The quantity whose maximum limits the thickness at domain point q: the
  * largest |k| for sheets on both sides, the largest k against the outward
  * normal for a hollow shell.  sign orients the surface normal; 0 when the
@@ -530,8 +583,8 @@ double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m)
 static int bend(const tg_surface *s, const double q[2], double sign,
                 int hollow, double *out)
 {
-    double k1, k2;
-    if (!tg_surface_curvatures(s, q, &k1, &k2) || !isfinite(k1) || !isfinite(k2))
+    double k1, k2, n[3];
+    if (!principal(s, q, n, &k1, &k2))
         return 0;
     if (hollow) {
         k1 *= sign;
@@ -620,17 +673,17 @@ static int add_seed(seed *s, int n, seed x)
  * vertices, refined on the exact surface from the best vertices.  u: an
  * outward (or just consistent) direction per vertex, to orient the exact
  * normal. */
-static double max_bend(const tg_surface *s, const tg_mesh *m, const double *u,
-                       int hollow, int refine_it)
+static double max_bend(const tg_surface *s, const tg_mesh *m, const int res[2],
+                       const double *u, int hollow, int refine_it)
 {
     seed seeds[TG_REFINE_SEEDS];
     double best = 0, h[2];
     int ns = 0;
     for (uint32_t v = 0; v < m->nverts; v++) {
-        double n[3];
+        double n[3], k1, k2;
         seed x;
         const double *q = &m->vparam[2 * (size_t)v];
-        if ((m->vflags[v] & TG_VERT_SINGULAR) || !tg_surface_normal(s, q, n))
+        if ((m->vflags[v] & TG_VERT_SINGULAR) || !principal(s, q, n, &k1, &k2))
             continue;
         x.v = v;
         x.sign = dot3(n, &u[3 * (size_t)v]) >= 0 ? 1 : -1;
@@ -644,7 +697,7 @@ static double max_bend(const tg_surface *s, const tg_mesh *m, const double *u,
         return best;
     for (int i = 0; i < 2; i++) {
         double len = s->param[i].hi - s->param[i].lo;
-        int r = s->res[i] > 0 ? s->res[i] : 64;
+        int r = res[i] > 0 ? res[i] : s->res[i] > 0 ? s->res[i] : 64;
         h[i] = (len > 0 ? len : 1) / r;
     }
     for (int i = 0; i < ns; i++) {
@@ -656,54 +709,61 @@ static double max_bend(const tg_surface *s, const tg_mesh *m, const double *u,
     return best;
 }
 
-double tg_max_thickness(const tg_job *job, tg_shell_kind *kind, int *mesh_dependent)
+/* Size of the mesh's bounding box: the limit of a flat, unbending sheet. */
+static double extent(const tg_topology *t)
+{
+    double ext = 0;
+    for (int k = 0; k < 3; k++)
+        if (t->bbox[3 + k] - t->bbox[k] > ext)
+            ext = t->bbox[3 + k] - t->bbox[k];
+    return ext;
+}
+
+int tg_thickness_limits(const tg_job *job, tg_thickness *th)
 {
     const tg_mesh *m = job->mesh;
     tg_shell sh;
     tg_diag d;
-    double *u;
-    int singular = 0;
+    double *u, b;
+    int hollow;
 
+    memset(th, 0, sizeof *th);
     memset(&d, 0, sizeof d);
-    if (kind)
-        *kind = TG_SHELL_DISPLAY;
-    if (mesh_dependent)
-        *mesh_dependent = 0;
+    th->kind = TG_SHELL_DISPLAY;
     if (!m || tg_shell_build(m, &job->topo, &sh, &d) != 0)
-        return 0;
-    if (kind)
-        *kind = sh.kind;
+        return -1;
+    th->kind = sh.kind;
     for (uint32_t v = 0; v < m->nverts; v++)
         if (m->vflags[v] & TG_VERT_SINGULAR)
-            singular = 1;
-    if (mesh_dependent)
-        *mesh_dependent = singular;
+            th->mesh_dependent = 1;
     /* a direction on the (v,+) side of each vertex, outward for HOLLOW */
     u = malloc((size_t)m->nverts * 3 * sizeof *u);
     if (!u) {
         tg_shell_free(&sh);
-        return 0;
+        return -1;
     }
-    for (uint32_t v = 0; v < m->nverts; v++) {
-        const double *a = &sh.dir[3 * ((size_t)m->nverts + v)];
+    for (uint32_t v = 0; v < m->nverts; v++)
         for (int k = 0; k < 3; k++)
-            u[3 * (size_t)v + (size_t)k] = -a[k];   /* (v,-) is -w u */
-    }
-    int hollow = sh.kind == TG_SHELL_HOLLOW;
-    double b = max_bend(&job->surf, m, u, hollow, !singular);
-    double lim = b > 0 ? (hollow ? 1 : 2) / b : HUGE_VAL;
-    double flip = tg_shell_flip_limit(&sh, m);
-    if (flip < lim)
-        lim = flip;
-    if (!isfinite(lim)) {
-        /* flat and never turning over (a plane): bounded by the size */
-        double ext = 0;
-        for (int k = 0; k < 3; k++)
-            if (job->topo.bbox[3 + k] - job->topo.bbox[k] > ext)
-                ext = job->topo.bbox[3 + k] - job->topo.bbox[k];
-        lim = ext;
-    }
+            u[3 * (size_t)v + (size_t)k] = -sh.dir[3 * ((size_t)m->nverts + v) + (size_t)k];
+    hollow = sh.kind == TG_SHELL_HOLLOW;
+    b = max_bend(&job->surf, m, job->res, u, hollow, !th->mesh_dependent);
+    th->curvature = b > 0 ? (hollow ? 1 : 2) / b : HUGE_VAL;
+    th->flip = tg_shell_flip_limit(&sh, m);
+    th->limit = th->flip < th->curvature ? th->flip : th->curvature;
+    if (!isfinite(th->limit))
+        th->limit = extent(&job->topo);     /* a plane: nothing bends */
     free(u);
     tg_shell_free(&sh);
-    return lim;
+    return 0;
+}
+
+double tg_max_thickness(const tg_job *job, tg_shell_kind *kind, int *mesh_dependent)
+{
+    tg_thickness th;
+    tg_thickness_limits(job, &th);
+    if (kind)
+        *kind = th.kind;
+    if (mesh_dependent)
+        *mesh_dependent = th.mesh_dependent;
+    return th.limit;
 }

@@ -60,18 +60,32 @@ void tg_shell_point(const tg_shell *sh, const tg_mesh *m, uint32_t i,
  * local validity, independent of curvature. */
 double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m);
 
-/* Safe total thickness at scale 1, exclusive: the thickened solid is valid
- * for 0 < thickness < limit (0 <= thickness for HOLLOW).  From exact
- * principal curvatures: each offset may not reach the smallest radius of
- * curvature on the side it goes to (a sheet at +-h/2: h < 2 / max|k|;
- * an inward wall at h: h < 1 / max k, k > 0 where the surface bends away
- * from the outward normal).  The maximum of |k| is searched on the mesh
- * vertices and refined on the exact surface; with singular vertices (cone
- * apex, horn points: curvature unbounded near them) only mesh vertices
- * count, and the result depends on the mesh.  Never above the flip limit.
- * Returns 0 with *kind set when the job has no usable mesh.  kind may be
- * NULL; *mesh_dependent (may be NULL) says whether singular vertices made
- * the limit depend on the mesh. */
+/* The thickness limits of a job's surface and mesh, at scale 1 (total
+ * thickness, exclusive: the solid is valid for 0 < thickness < limit, and
+ * 0 <= thickness for HOLLOW). */
+typedef struct {
+    tg_shell_kind kind;
+    /* From exact principal curvatures: each offset may not reach the
+     * smallest radius of curvature on the side it goes to (sheets at +-h/2:
+     * h < 2 / max|k|; an inward wall at h: h < 1 / max k, k > 0 where the
+     * surface bends away from the outward normal).  The maximum is searched
+     * on the mesh vertices and refined on the exact surface, except with
+     * singular vertices (cone apex, horn points; curvature is unbounded
+     * near them), where only the non-singular mesh vertices count. */
+    double curvature;
+    /* First thickness at which a sheet face of this mesh turns over
+     * (tg_shell_flip_limit): coarse faces in strongly bent places turn over
+     * a little before the exact limit. */
+    double flip;
+    double limit;           /* the smaller of the two: what is safe */
+    int mesh_dependent;     /* singular vertices: curvature is mesh-sampled */
+} tg_thickness;
+
+/* Fills *th.  Returns 0, or -1 (th->limit = 0) when the job has no mesh or
+ * its shell cannot be built. */
+int tg_thickness_limits(const tg_job *job, tg_thickness *th);
+
+/* th.limit of tg_thickness_limits; kind and mesh_dependent may be NULL. */
 double tg_max_thickness(const tg_job *job, tg_shell_kind *kind,
                         int *mesh_dependent);
 

@@ -497,7 +497,11 @@ static int eval_defines(parser *p)
         if (!cd.set && p->define_values[i].is_point)
             tg_diag_plain(&cd, "a parameter value must be a number");
         if (cd.set) {
-            tg_diag_plain(p->d, "%s", cd.msg);
+            /* the message already names its source ("-D a=..."), not the spec */
+            if (!p->d->set) {
+                memcpy(p->d->msg, cd.msg, sizeof p->d->msg);
+                p->d->set = 1;
+            }
             return -1;
         }
     }

@@ -170,8 +170,8 @@ static void put_with_id(tg_out *o, const char *text, const char *id)
 }
 
 static void put_header(tg_out *o, const tg_job *job, const char *id,
-                       const tg_shell *sh, double lim, double s, double t,
-                       int mesh_dep)
+                       const tg_shell *sh, const tg_thickness *th, double s,
+                       double t)
 {
     char desc[1024];
     tg_out_printf(o, "// %s.scad - ", id);
@@ -190,10 +190,16 @@ static void put_header(tg_out *o, const tg_job *job, const char *id,
     put_with_id(o, kind_text(sh->kind), id);
     tg_out_str(o, "// Safe thickness: no offset may reach the smallest principal radius of\n"
                   "// curvature on the side it goes to; at scale 1 the limit is ");
-    tg_out_double(o, lim);
-    tg_out_str(o, mesh_dep ? ".\n// The surface has singular points (curvature unbounded there), so the limit is\n"
-                             "// taken at the mesh vertices and holds for this mesh only.\n"
-                           : ".\n");
+    tg_out_double(o, th->curvature);
+    tg_out_str(o, th->mesh_dependent
+                      ? ".\n// The surface has singular points (curvature unbounded there), so the limit is\n"
+                        "// taken at the mesh vertices and holds for this mesh only.\n"
+                      : ".\n");
+    if (th->flip < th->curvature) {
+        tg_out_str(o, "// This mesh is coarser than the bending: one of its faces would turn over at\n// ");
+        tg_out_double(o, th->flip);
+        tg_out_str(o, ", which is the limit used here (a finer --res raises it).\n");
+    }
     tg_surface_describe(&job->surf, desc, sizeof desc);
     tg_out_str(o, "//\n// Surface: ");
     put_plain(o, desc);
@@ -298,9 +304,8 @@ int tg_write_scad(tg_out *o, const tg_job *job, tg_diag *d)
 {
     const tg_mesh *m = job->mesh;
     tg_shell sh;
-    tg_shell_kind kind;
+    tg_thickness th;
     char id[TG_NAME_LEN];
-    int mesh_dep;
     double lim, s, t;
 
     if (!m) {
@@ -309,7 +314,8 @@ int tg_write_scad(tg_out *o, const tg_job *job, tg_diag *d)
     }
     if (tg_shell_build(m, &job->topo, &sh, d) != 0)
         return -1;
-    lim = tg_max_thickness(job, &kind, &mesh_dep);
+    tg_thickness_limits(job, &th);
+    lim = th.limit;
     s = default_scale(job);
     t = default_thickness(job, sh.kind, s * lim);
     if (check_range(job, sh.kind, s * lim, d) != 0) {
@@ -317,7 +323,7 @@ int tg_write_scad(tg_out *o, const tg_job *job, tg_diag *d)
         return -1;
     }
     ident(id, sizeof id, job->surf.name);
-    put_header(o, job, id, &sh, lim, s, t, mesh_dep);
+    put_header(o, job, id, &sh, &th, s, t);
     put_code(o, id, &sh, lim, s, t);
     put_vectors(o, id, "points", m->pos, m->nverts);
     put_normals(o, id, &sh);

@@ -8,8 +8,12 @@
  *   @MIN@ @MAX@   bounding box, POV-Ray coordinates <x, z, y>
  *   @CLOSED@ @ORIENTABLE@                0 or 1
  *   @ISO_U@ @ISO_V@   iso-parameter intervals along u and v
+ *   @LINE_U@ @LINE_V@ half width of those lines, in cells, chosen so that
+ *                 lines of both families are about equally thick in space
  *   @NPOINTS@ @POINTS@  finite control points: count, POV-Ray array
  *   @NNET@ @NET@      control-net edges: count, array[n][2] of point indices
+ *   @PARAMS@      "#declare Toric_Param_P = value;" for every spec param P
+ *                 (after -D overrides)
  *   @FILE:NAME@   the text of TEMPLATE_DIR/NAME, placeholders replaced
  *                 (one level: no @FILE@ inside it)
  *   @@            a single '@'
@@ -21,6 +25,7 @@
  * variables the template declares with #ifndef. */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -258,6 +263,52 @@ static int iso_count(const tg_param *p)
     return n < 1 ? 1 : n;
 }
 
+/* Mean length in space of a unit step in u (k = 0) or v (k = 1), over the
+ * mesh triangles weighted by their uv area: the columns of the Jacobian
+ * that maps each triangle's uv edges onto its space edges. */
+static double uv_speed(const tg_mesh *m, int k)
+{
+    double sum = 0, wsum = 0;
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        const uint32_t *t = m->tri + 3 * (size_t)f, *a = m->tri_attr + 3 * (size_t)f;
+        const double *p0 = m->pos + 3 * (size_t)t[0], *q0 = m->uv + 2 * (size_t)a[0];
+        double e[2][3], w[2][2];
+        for (int i = 0; i < 2; i++) {
+            const double *p = m->pos + 3 * (size_t)t[i + 1], *q = m->uv + 2 * (size_t)a[i + 1];
+            for (int c = 0; c < 3; c++)
+                e[i][c] = p[c] - p0[c];
+            w[i][0] = q[0] - q0[0];
+            w[i][1] = q[1] - q0[1];
+        }
+        double det = w[0][0] * w[1][1] - w[0][1] * w[1][0];
+        if (!(fabs(det) > 1e-14))
+            continue;
+        /* column k of E W^-1, where E has the edges as columns */
+        double c0 = (k == 0 ? w[1][1] : -w[1][0]) / det;
+        double c1 = (k == 0 ? -w[0][1] : w[0][0]) / det;
+        double len2 = 0;
+        for (int c = 0; c < 3; c++) {
+            double j = e[0][c] * c0 + e[1][c] * c1;
+            len2 += j * j;
+        }
+        sum += sqrt(len2) * fabs(det);
+        wsum += fabs(det);
+    }
+    return wsum > 0 ? sum / wsum : 0;
+}
+
+/* Half width of the k-th family of iso-lines in cells: a target thickness
+ * of 1/500 of the box diagonal, over the space length of one cell. */
+static double line_width(const tg_job *job, int k)
+{
+    const double *b = job->topo.bbox;
+    double diag = sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) +
+                       (b[5] - b[2]) * (b[5] - b[2]));
+    double cell = uv_speed(job->mesh, k) / iso_count(&job->surf.param[k]);
+    double w = cell > 0 ? 0.002 * diag / cell : 0.03;
+    return w < 0.004 ? 0.004 : w > 0.15 ? 0.15 : w;
+}
+
 /* --- substitution ----------------------------------------------------- */
 
 static int expand(tg_out *o, scene_ctx *c, const char *path, const char *text,
@@ -270,6 +321,15 @@ static void put_title(tg_out *o, const char *s)
     for (; *s; s++) {
         char ch = (*s == '"' || *s == '\\' || *s == '\n' || *s == '\r') ? '\'' : *s;
         tg_out_bytes(o, &ch, 1);
+    }
+}
+
+static void put_params(tg_out *o, const tg_spec *spec)
+{
+    for (int i = 0; i < spec->nparams; i++) {
+        tg_out_printf(o, "#declare Toric_Param_%s = ", spec->params[i].name);
+        tg_out_double(o, spec->params[i].value);
+        tg_out_str(o, ";\n");
     }
 }
 
@@ -300,6 +360,11 @@ static int put_key(tg_out *o, scene_ctx *c, const char *key, int depth)
         tg_out_printf(o, "%d", job->topo.orientable ? 1 : 0);
     else if (!strcmp(key, "ISO_U") || !strcmp(key, "ISO_V"))
         tg_out_printf(o, "%d", iso_count(&job->surf.param[key[4] == 'V']));
+    else if (!strcmp(key, "LINE_U") || !strcmp(key, "LINE_V")) {
+        double w = line_width(job, key[5] == 'V');
+        tg_out_double(o, floor(w * 1e4 + 0.5) / 1e4);
+    } else if (!strcmp(key, "PARAMS"))
+        put_params(o, &job->spec);
     else if (!strcmp(key, "NPOINTS") || !strcmp(key, "POINTS"))
         put_control(o, job, 0, key[0] == 'N');
     else if (!strcmp(key, "NNET") || !strcmp(key, "NET"))

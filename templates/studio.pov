@@ -42,7 +42,7 @@ Toric_Floor(Toric_Frame_Min, Toric_Frame_Max)
 object {
   @OBJECT@
   #if (Toric_Show_Lines)
-    Toric_Isolines(@ISO_U@, @ISO_V@)
+    Toric_Isolines(@ISO_U@, @ISO_V@, @LINE_U@, @LINE_V@)
   #else
     texture { pigment { rgb <0.86, 0.80, 0.68> } finish { ambient 0.1 diffuse 0.8 specular 0.25 roughness 0.03 } }
   #end

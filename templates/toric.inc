@@ -87,20 +87,21 @@
   }
 #end
 
-// 1 on the iso-parameter lines u = i/N0, v = j/N1 (half width W of a cell),
-// 0 elsewhere; x and y are u and v under uv_mapping.
-#declare Toric_Iso_Fn = function(U, V, N0, N1, W) {
-  max(select(abs(U * N0 - floor(U * N0 + 0.5)) - W, 1, 0),
-      select(abs(V * N1 - floor(V * N1 + 0.5)) - W, 1, 0))
+// 1 on the iso-parameter lines u = i/N0, v = j/N1 (half widths W0, W1 in
+// cells), 0 elsewhere; x and y are u and v under uv_mapping.
+#declare Toric_Iso_Fn = function(U, V, N0, N1, W0, W1) {
+  max(select(abs(U * N0 - floor(U * N0 + 0.5)) - W0, 1, 0),
+      select(abs(V * N1 - floor(V * N1 + 0.5)) - W1, 1, 0))
 }
 
 // The texture of the paper's figures: a light surface with the
-// iso-parameter lines of the toric parametrization drawn from its uv.
-#macro Toric_Isolines(N0, N1)
+// iso-parameter lines of the toric parametrization drawn from its uv:
+// N0, N1 cells along u and v, lines of half width W0, W1 cells.
+#macro Toric_Isolines(N0, N1, W0, W1)
   texture {
     pigment {
       uv_mapping
-      function { Toric_Iso_Fn(x, y, N0, N1, 0.045) }
+      function { Toric_Iso_Fn(x, y, N0, N1, W0, W1) }
       color_map { [0.5 rgb <0.86, 0.80, 0.68>] [0.5 rgb <0.16, 0.20, 0.34>] }
     }
     finish { ambient 0.10 diffuse 0.80 specular 0.25 roughness 0.03 }

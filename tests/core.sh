@@ -1,0 +1,191 @@
+# tests/core.sh - the generator against independent references (sourced by
+# tests/run.sh).  References: the implicit equations and reference values of
+# MATH.md, de Casteljau evaluation, the topology of the known surfaces.
+CI=build/check_implicit
+info() { "$TG" info "$@" 2>&1; }
+val() { grep "^$1: " | head -1 | cut -d' ' -f2-; }
+# approx A B RELTOL
+approx() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d <= t) }'; }
+
+# ---- every vertex on the implicit surface of MATH.md ----
+for pair in sphere:sphere cone:cone torus:torus torus_deformed:torus_deformed \
+            ring_cyclide:ring_cyclide horn2_cyclide:horn2_cyclide spindle_cyclide:spindle_cyclide \
+            horn1_cyclide:horn1_cyclide horn2_biangle:horn2_cyclide horn1_part:horn1_cyclide \
+            cross_cap:cross_cap moebius:moebius cubic_revolution:cubic_revolution plane:plane pear:pear; do
+    s=${pair%%:*} eq=${pair#*:}
+    if "$TG" mesh scenes/$s.toric -o "$TMP/$s.obj" >/dev/null 2>&1; then
+        check "implicit_$s" $CI "$eq" "$TMP/$s.obj"
+    else
+        fail "implicit_$s" "mesh failed"
+    fi
+done
+"$TG" mesh scenes/pear_inclined.toric -o "$TMP/pear_inclined.obj" >/dev/null 2>&1
+check revolution_pear $CI revolution "$TMP/pear.obj"
+check not_revolution_pear_inclined $CI not-revolution "$TMP/pear_inclined.obj"
+# a -D override must still land on the (other) cyclide
+"$TG" mesh scenes/ring_cyclide.toric -D a=6 -D d=4.7 --res 48 -o "$TMP/ring2.obj" >/dev/null 2>&1
+check implicit_ring_cyclide_override $CI ring_cyclide "$TMP/ring2.obj" a=6 d=4.7
+check implicit_ring_wrong_params_fail sh -c "! $CI ring_cyclide $TMP/ring2.obj >/dev/null 2>&1"
+
+# ---- Bezier patches against de Casteljau ----
+for s in bezier_triangle:triangle bezier_quad:quad; do
+    "$TG" mesh scenes/${s%%:*}.toric -o "$TMP/${s%%:*}.obj" >/dev/null 2>&1
+    check "decasteljau_${s%%:*}" build/decasteljau "${s#*:}" "$TMP/${s%%:*}.obj"
+done
+
+# ---- topology of the known surfaces ----
+# name euler orientable closed boundary_components
+while read -r s e o c b; do
+    out=$(info scenes/$s.toric)
+    got="$(echo "$out" | val euler) $(echo "$out" | val orientable) $(echo "$out" | val closed) $(echo "$out" | val boundary_components)"
+    if [ "$got" = "$e $o $c $b" ]; then pass "topology_$s"; else fail "topology_$s" "got '$got', want '$e $o $c $b'"; fi
+    dz="$(echo "$out" | val degenerate_faces) $(echo "$out" | val manifold_edges)"
+    if [ "$dz" = "0 yes" ]; then pass "no_degenerate_faces_$s"; else fail "no_degenerate_faces_$s" "$dz"; fi
+done <<'T'
+sphere 2 yes yes 0
+torus 0 yes yes 0
+torus_deformed 0 yes yes 0
+ring_cyclide 0 yes yes 0
+pear 2 yes yes 0
+pear_inclined 2 yes yes 0
+moebius 0 no no 1
+cross_cap 1 no yes 0
+cone 1 yes no 1
+plane 1 yes no 1
+cubic_revolution 1 yes no 1
+horn1_part 1 yes no 1
+bezier_triangle 1 yes no 1
+bezier_quad 1 yes no 1
+hexagon_patch 1 yes no 1
+T
+
+# no duplicate vertices: distinct positions, except where the surface
+# really crosses itself (cross-cap double segment, horn sheets meet)
+# positions rounded to 1e-9, so "the same point" is not a matter of rounding
+near_dups() { awk '/^v / { printf "%.9f %.9f %.9f\n", $2 + 0, $3 + 0, $4 + 0 }' "$1" | sed 's/-0.000000000/0.000000000/g' | sort | uniq -d | wc -l; }
+for s in sphere torus pear moebius cone plane ring_cyclide; do
+    dup=$(near_dups "$TMP/$s.obj" 2>/dev/null)
+    if [ -s "$TMP/$s.obj" ] && [ "$dup" = 0 ]; then pass "no_duplicate_vertex_$s"; else fail "no_duplicate_vertex_$s" "$dup duplicates"; fi
+done
+# the cross-cap keeps its crossing sheets: (t,0) and (t,pi) are different
+# vertices at the same place, so there are duplicates in position only
+dup=$(near_dups "$TMP/cross_cap.obj")
+if [ "$dup" -gt 10 ]; then pass cross_cap_sheets_kept_apart; else fail cross_cap_sheets_kept_apart "$dup"; fi
+
+# singular points known from the geometry (MATH.md): mesh vertices flagged
+while read -r s n; do
+    got=$(info scenes/$s.toric | val singular_mesh_vertices)
+    if [ "$got" = "$n" ]; then pass "singular_points_$s"; else fail "singular_points_$s" "got $got want $n"; fi
+done <<'T'
+sphere 0
+pear 0
+pear_inclined 0
+torus 0
+moebius 0
+cone 1
+cubic_revolution 1
+horn2_biangle 2
+horn1_cyclide 1
+cross_cap 1
+T
+
+# ---- Vol2 and singular vertices: the table of MATH.md section 2 ----
+while read -r s v sv; do
+    out=$(info scenes/$s.toric)
+    got="$(echo "$out" | val vol2)|$(echo "$out" | val singular_vertices)"
+    if [ "$got" = "$v|$sv" ]; then pass "vol2_$s"; else fail "vol2_$s" "got '$got' want '$v|$sv'"; fi
+done <<'T'
+plane 1 none
+sphere 2 none
+cone 2 (0,1):2
+moebius 3 none
+cubic_revolution 3 (0,0):3 (2,1):3 (1,2):3
+cross_cap 4 none
+ring_cyclide 4 (1,0):2 (0,1):2 (-1,0):2 (0,-1):2
+horn2_cyclide 4 (1,0):2 (0,1):2 (-1,0):2 (0,-1):2
+horn1_cyclide 4 (0,0):4 (1,2):2 (-1,2):2
+pear 6 none
+T
+
+# ---- area and volume against MATH.md section 5 ----
+# at the default resolution volumes within 0.2 %
+while read -r s key ref tol; do
+    got=$(info scenes/$s.toric | val "$key")
+    if approx "$got" "$ref" "$tol"; then pass "${key}_${s}_default"; else fail "${key}_${s}_default" "got $got, reference $ref"; fi
+done <<'T'
+sphere volume 4.18879020478639 0.002
+torus volume 710.611516878434 0.002
+torus_deformed volume 710.611516878434 0.002
+ring_cyclide volume 2147.91995803518 0.002
+pear volume 3.73350021158590 0.002
+pear_inclined volume 3.73350021158590 0.002
+sphere area 12.5663706143592 0.002
+torus area 473.741011252289 0.002
+ring_cyclide area 862.397018503280 0.002
+pear area 12.5370491693372 0.002
+moebius area 7.73426792071840 0.002
+cone area 4.44288293815837 0.002
+plane area 3.14159265358979 0.002
+cross_cap area 12.4922957696384 0.003
+T
+
+# second-order convergence: doubling --res divides the error by ~4
+while read -r s key ref; do
+    e1=$(info scenes/$s.toric --res 16 | val "$key"); e2=$(info scenes/$s.toric --res 32 | val "$key")
+    e3=$(info scenes/$s.toric --res 64 | val "$key")
+    ratio=$(awk -v a="$e1" -v b="$e2" -v c="$e3" -v r="$ref" 'BEGIN { x = (a - r) / (b - r); y = (b - r) / (c - r); printf "%.2f %.2f", x, y }')
+    if awk -v s="$ratio" 'BEGIN { split(s, q, " "); exit !(q[1] > 3.2 && q[1] < 4.8 && q[2] > 3.4 && q[2] < 4.6) }'; then
+        pass "second_order_${key}_$s"
+    else
+        fail "second_order_${key}_$s" "error ratios $ratio"
+    fi
+done <<'T'
+sphere volume 4.18879020478639
+torus volume 710.611516878434
+ring_cyclide volume 2147.91995803518
+pear volume 3.73350021158590
+sphere area 12.5663706143592
+moebius area 7.73426792071840
+T
+
+# ---- bad specs: own message, right place, non-zero exit, no file ----
+for f in tests/bad/*.toric; do
+    n=$(basename "$f" .toric)
+    exp=$(head -1 "$f" | sed -n 's/^# expect \([0-9]*\):\([0-9]*\): \(.*\)$/\1 \2 \3/p')
+    line=${exp%% *}; rest=${exp#* }; col=${rest%% *}; text=${rest#* }
+    rm -f "$TMP/bad.obj"
+    err=$("$TG" mesh "$f" -o "$TMP/bad.obj" 2>&1 >/dev/null); rc=$?
+    if [ "$line" = 0 ]; then where="$f: "; else where="$f:$line:$col: "; fi
+    if [ $rc = 1 ] && [ ! -e "$TMP/bad.obj" ] && ! ls "$TMP"/bad.obj.tmp.* >/dev/null 2>&1 &&
+       [[ "$err" == "$where"*"$text"* ]] && [ "$(echo "$err" | wc -l)" = 1 ]; then
+        pass "bad_$n"
+    else
+        fail "bad_$n" "rc=$rc, got '$err', want '$where...$text...'"
+    fi
+done
+# each bad case has its own message
+msgs=$(for f in tests/bad/*.toric; do head -1 "$f" | sed 's/^# expect [0-9]*:[0-9]*: //'; done | sort | uniq -d)
+if [ -z "$msgs" ]; then pass bad_messages_distinct; else fail bad_messages_distinct "$msgs"; fi
+
+err=$("$TG" info scenes/sphere.toric -D nosuch=1 2>&1); rc=$?
+if [ $rc = 1 ] && [[ "$err" == *"no parameter of that name"* ]]; then pass define_unknown_param; else fail define_unknown_param "$err"; fi
+err=$("$TG" info scenes/ring_cyclide.toric -D d=9 2>&1); rc=$?
+if [ $rc = 1 ] && [[ "$err" == *"sqrt of a negative number"* ]]; then pass define_out_of_range; else fail define_out_of_range "$err"; fi
+err=$("$TG" info scenes/ring_cyclide.toric -D 'a=5/0' 2>&1); rc=$?
+if [ $rc = 1 ] && [[ "$err" == "-D a=5/0:1:2: division by zero"* ]]; then pass define_bad_value; else fail define_bad_value "$err"; fi
+err=$("$TG" frobnicate scenes/sphere.toric 2>&1); rc=$?
+if [ $rc = 2 ]; then pass usage_unknown_command; else fail usage_unknown_command "rc=$rc"; fi
+err=$("$TG" info /nonexistent.toric 2>&1); rc=$?
+if [ $rc = 1 ] && [[ "$err" == "/nonexistent.toric: cannot open"* ]]; then pass missing_file; else fail missing_file "$err"; fi
+check help "$TG" --help
+check version "$TG" --version
+
+# ---- determinism: byte-identical output on every run ----
+for s in pear moebius hexagon_patch; do
+    "$TG" mesh scenes/$s.toric -o "$TMP/d1.obj" && "$TG" mesh scenes/$s.toric -o "$TMP/d2.obj"
+    check "deterministic_$s" cmp "$TMP/d1.obj" "$TMP/d2.obj"
+done
+# numbers round-trip: 17 significant digits where needed, never a comma
+if grep -q '^v .*,' "$TMP/pear.obj"; then fail obj_locale "comma in numbers"; else pass obj_locale; fi
+LC_ALL=de_DE.UTF-8 "$TG" mesh scenes/pear.toric -o "$TMP/d3.obj" 2>/dev/null
+check deterministic_under_other_locale cmp "$TMP/pear.obj" "$TMP/d3.obj"

@@ -1,0 +1,494 @@
+/* scadcheck.c - test helper for the printable solids (tests/scad.sh).
+ *
+ *   scadcheck quad SPEC             area, int K dA, int H dA and enclosed
+ *                                   volume by quadrature of the exact
+ *                                   parametrization (never the mesh)
+ *   scadcheck shell SPEC S H        the solid of `toricgen stl --scale S
+ *                                   --thickness H`: its own topology (euler,
+ *                                   closed, orientable per shell), volume,
+ *                                   flip limit, self-intersections
+ *   scadcheck literal SPEC S H      the same solid as a bare OpenSCAD
+ *                                   polyhedron literal (benchmark baseline)
+ *
+ * Options after the arguments: --res N0xN1.  Output is key: value lines.
+ * Links the generator's sources (not main.c). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "job.h"
+#include "shell.h"
+
+static int die(const char *msg)
+{
+    fprintf(stderr, "scadcheck: %s\n", msg);
+    exit(1);
+}
+
+/* spec -> surface -> mesh -> topology, as main.c does. */
+static void load(tg_job *job, const char *spec, const int res[2])
+{
+    tg_diag d;
+    memset(&d, 0, sizeof d);
+    memset(job, 0, sizeof *job);
+    job->scale = 1;
+    job->spec_path = spec;
+    if (tg_spec_load(spec, NULL, 0, &job->spec, &d) || tg_surface_build(&job->spec, &job->surf, &d))
+        die(d.msg);
+    job->res[0] = res[0] ? res[0] : job->surf.res[0];
+    job->res[1] = res[1] ? res[1] : job->surf.res[1];
+    job->mesh = tg_mesh_build(&job->surf, job->res[0], job->res[1], &d);
+    if (!job->mesh)
+        die(d.msg);
+    if (tg_mesh_topology(job->mesh, &job->topo))
+        die("out of memory");
+}
+
+static void unload(tg_job *job)
+{
+    tg_mesh_free(job->mesh);
+    tg_surface_free(&job->surf);
+    tg_spec_free(&job->spec);
+}
+
+/* ---- quadrature --------------------------------------------------------- */
+
+enum { GL_N = 20, GL_PANELS = 64, TRAP_N = 2048 };
+
+/* Gauss-Legendre nodes and weights on [-1, 1] by Newton's method. */
+static void gauss_legendre(double x[GL_N], double w[GL_N])
+{
+    for (int i = 0; i < GL_N; i++) {
+        double z = cos(3.14159265358979323846 * (i + 0.75) / (GL_N + 0.5)), dp = 1;
+        for (int it = 0; it < 100; it++) {
+            double p0 = 1, p1 = z;
+            for (int k = 2; k <= GL_N; k++) {
+                double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = GL_N * (z * p1 - p0) / (z * z - 1);
+            double dz = p1 / dp;
+            z -= dz;
+            if (fabs(dz) < 1e-16)
+                break;
+        }
+        x[i] = z;
+        w[i] = 2 / ((1 - z * z) * dp * dp);
+    }
+}
+
+/* Nodes and weights along one parameter: trapezoid for a periodic one
+ * (spectrally accurate), composite Gauss-Legendre otherwise. */
+static int axis_rule(const tg_param *p, double **node, double **weight)
+{
+    int n = p->periodic ? TRAP_N : GL_N * GL_PANELS;
+    double gx[GL_N], gw[GL_N], len = p->hi - p->lo;
+    *node = malloc((size_t)n * sizeof **node);
+    *weight = malloc((size_t)n * sizeof **weight);
+    if (!*node || !*weight)
+        die("out of memory");
+    if (p->periodic) {
+        for (int i = 0; i < n; i++) {
+            (*node)[i] = p->lo + len * i / n;
+            (*weight)[i] = len / n;
+        }
+        return n;
+    }
+    gauss_legendre(gx, gw);
+    for (int k = 0; k < GL_PANELS; k++) {
+        double a = p->lo + len * k / GL_PANELS, h = len / GL_PANELS;
+        for (int i = 0; i < GL_N; i++) {
+            (*node)[k * GL_N + i] = a + h * (gx[i] + 1) / 2;
+            (*weight)[k * GL_N + i] = h * gw[i] / 2;
+        }
+    }
+    return n;
+}
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double a[3], const double b[3], double c[3])
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Affine point and derivatives from the homogeneous jet, by the quotient
+ * rule: x = p w gives p_u = (x_u - p w_u) / w, p_uv = (x_uv - p_u w_v -
+ * p_v w_u - p w_uv) / w. */
+static void affine(const tg_jet *j, double p[3], double pu[3], double pv[3],
+                   double puu[3], double puv[3], double pvv[3])
+{
+    double w = j->X[0];
+    for (int i = 0; i < 3; i++) {
+        p[i] = j->X[i + 1] / w;
+        pu[i] = (j->Xu[i + 1] - p[i] * j->Xu[0]) / w;
+        pv[i] = (j->Xv[i + 1] - p[i] * j->Xv[0]) / w;
+    }
+    for (int i = 0; i < 3; i++) {
+        puu[i] = (j->Xuu[i + 1] - 2 * pu[i] * j->Xu[0] - p[i] * j->Xuu[0]) / w;
+        puv[i] = (j->Xuv[i + 1] - pu[i] * j->Xv[0] - pv[i] * j->Xu[0] - p[i] * j->Xuv[0]) / w;
+        pvv[i] = (j->Xvv[i + 1] - 2 * pv[i] * j->Xv[0] - p[i] * j->Xvv[0]) / w;
+    }
+}
+
+/* Area, int K dA, int H dA and int p.n dA / 3 with n = p_u x p_v / |..|;
+ * H and the volume flip sign together with n. */
+static void quad(const char *spec)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    double *x0, *w0, *x1, *w1, A = 0, IK = 0, IH = 0, V = 0;
+    memset(&d, 0, sizeof d);
+    if (tg_spec_load(spec, NULL, 0, &sp, &d) || tg_surface_build(&sp, &s, &d))
+        die(d.msg);
+    if (s.standard)
+        die("quad: standard real structure (polygon domain) not supported");
+    int n0 = axis_rule(&s.param[0], &x0, &w0), n1 = axis_rule(&s.param[1], &x1, &w1);
+    for (int a = 0; a < n0; a++)
+        for (int b = 0; b < n1; b++) {
+            double q[2] = {x0[a], x1[b]}, p[3], pu[3], pv[3], puu[3], puv[3], pvv[3], c[3];
+            tg_jet j;
+            tg_surface_jet(&s, q, &j);
+            affine(&j, p, pu, pv, puu, puv, pvv);
+            cross3(pu, pv, c);
+            double len = sqrt(dot3(c, c)), wt = w0[a] * w1[b];
+            if (!(len > 0) || !isfinite(len))
+                continue;
+            double n[3] = {c[0] / len, c[1] / len, c[2] / len};
+            double E = dot3(pu, pu), F = dot3(pu, pv), G = dot3(pv, pv);
+            double L = -dot3(puu, n), M = -dot3(puv, n), N = -dot3(pvv, n);
+            double det = E * G - F * F;
+            A += wt * len;
+            IK += wt * len * (L * N - M * M) / det;
+            IH += wt * len * (E * N - 2 * F * M + G * L) / (2 * det);
+            V += wt * dot3(p, c) / 3;
+        }
+    if (V < 0) {
+        V = -V;
+        IH = -IH;
+    }
+    printf("area: %.15g\nint_K: %.15g\nint_H: %.15g\nvolume: %.15g\n", A, IK, IH, V);
+    free(x0);
+    free(w0);
+    free(x1);
+    free(w1);
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
+/* ---- the solid as a mesh ------------------------------------------------ */
+
+/* The shell's faces at scale s, thickness h as a plain tg_mesh (positions
+ * and faces only).  For a hollow shell at h = 0: the outer sheet alone. */
+static tg_mesh solid_mesh(const tg_shell *sh, const tg_mesh *m, double s, double h)
+{
+    tg_mesh r;
+    memset(&r, 0, sizeof r);
+    int solid = sh->kind == TG_SHELL_HOLLOW && h == 0;
+    r.nverts = solid ? sh->nverts : 2 * sh->nverts;
+    r.nfaces = solid ? sh->nsurf : sh->nfaces;
+    r.pos = malloc((size_t)r.nverts * 3 * sizeof *r.pos);
+    r.tri = malloc((size_t)r.nfaces * 3 * sizeof *r.tri);
+    if (!r.pos || !r.tri)
+        die("out of memory");
+    for (uint32_t i = 0; i < r.nverts; i++)
+        tg_shell_point(sh, m, i, s, h, &r.pos[3 * (size_t)i]);
+    memcpy(r.tri, sh->tri, (size_t)r.nfaces * 3 * sizeof *r.tri);
+    return r;
+}
+
+static uint32_t find(uint32_t *up, uint32_t x)
+{
+    while (up[x] != x)
+        x = up[x] = up[up[x]];
+    return x;
+}
+
+/* Splits r into its edge-connected components and prints each one's
+ * topology; returns the number of components. */
+static int components(const tg_mesh *r)
+{
+    uint32_t *up = malloc((size_t)r->nverts * sizeof *up), *label, *map;
+    int nc = 0;
+    if (!up)
+        die("out of memory");
+    for (uint32_t v = 0; v < r->nverts; v++)
+        up[v] = v;
+    for (uint32_t f = 0; f < r->nfaces; f++)
+        for (int k = 1; k < 3; k++) {
+            uint32_t a = find(up, r->tri[3 * f]), b = find(up, r->tri[3 * f + (uint32_t)k]);
+            if (a != b)
+                up[a < b ? b : a] = a < b ? a : b;
+        }
+    label = malloc((size_t)r->nverts * sizeof *label);
+    map = malloc((size_t)r->nverts * sizeof *map);
+    if (!label || !map)
+        die("out of memory");
+    for (uint32_t v = 0; v < r->nverts; v++)
+        label[v] = UINT32_MAX;
+    for (uint32_t f = 0; f < r->nfaces; f++) {
+        uint32_t root = find(up, r->tri[3 * f]);
+        if (label[root] == UINT32_MAX)
+            label[root] = (uint32_t)nc++;
+    }
+    for (int c = 0; c < nc; c++) {
+        tg_mesh sub;
+        tg_topology t;
+        memset(&sub, 0, sizeof sub);
+        sub.pos = malloc((size_t)r->nverts * 3 * sizeof *sub.pos);
+        sub.tri = malloc((size_t)r->nfaces * 3 * sizeof *sub.tri);
+        if (!sub.pos || !sub.tri)
+            die("out of memory");
+        for (uint32_t v = 0; v < r->nverts; v++)
+            map[v] = UINT32_MAX;
+        for (uint32_t f = 0; f < r->nfaces; f++) {
+            if (label[find(up, r->tri[3 * f])] != (uint32_t)c)
+                continue;
+            for (int k = 0; k < 3; k++) {
+                uint32_t v = r->tri[3 * f + (uint32_t)k];
+                if (map[v] == UINT32_MAX) {
+                    map[v] = sub.nverts++;
+                    memcpy(&sub.pos[3 * (size_t)map[v]], &r->pos[3 * (size_t)v], 3 * sizeof *sub.pos);
+                }
+                sub.tri[3 * (size_t)sub.nfaces + (size_t)k] = map[v];
+            }
+            sub.nfaces++;
+        }
+        if (tg_mesh_topology(&sub, &t))
+            die("out of memory");
+        printf("shell%d: faces %lu euler %ld closed %d orientable %d oriented %d "
+               "manifold %d volume %.12g\n", c, (unsigned long)t.faces, t.euler,
+               t.closed, t.orientable, t.oriented, t.manifold_edges, t.volume);
+        free(sub.pos);
+        free(sub.tri);
+    }
+    free(up);
+    free(label);
+    free(map);
+    return nc;
+}
+
+/* ---- self-intersection -------------------------------------------------- */
+
+/* Whether segment p q crosses triangle a b c in its interior (Moller-
+ * Trumbore with a small margin, so touching at shared edges is ignored). */
+static int seg_hits_tri(const double *p, const double *q, const double *a,
+                        const double *b, const double *c)
+{
+    const double eps = 1e-9;
+    double d[3], e1[3], e2[3], h[3], s[3], qv[3];
+    for (int i = 0; i < 3; i++) {
+        d[i] = q[i] - p[i];
+        e1[i] = b[i] - a[i];
+        e2[i] = c[i] - a[i];
+    }
+    cross3(d, e2, h);
+    double det = dot3(e1, h);
+    if (fabs(det) < 1e-300)
+        return 0;
+    for (int i = 0; i < 3; i++)
+        s[i] = p[i] - a[i];
+    double u = dot3(s, h) / det;
+    if (u < eps || u > 1 - eps)
+        return 0;
+    cross3(s, e1, qv);
+    double v = dot3(d, qv) / det;
+    if (v < eps || u + v > 1 - eps)
+        return 0;
+    double t = dot3(e2, qv) / det;
+    return t > eps && t < 1 - eps;
+}
+
+/* Two triangles sharing no vertex intersect iff an edge of one crosses the
+ * other (up to degenerate touching). */
+static int tris_cross(const tg_mesh *r, uint32_t f, uint32_t g)
+{
+    const uint32_t *a = &r->tri[3 * f], *b = &r->tri[3 * g];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (a[i] == b[j])
+                return 0;
+    const double *P = r->pos;
+    for (int k = 0; k < 3; k++) {
+        if (seg_hits_tri(P + 3 * a[k], P + 3 * a[(k + 1) % 3], P + 3 * b[0], P + 3 * b[1], P + 3 * b[2]))
+            return 1;
+        if (seg_hits_tri(P + 3 * b[k], P + 3 * b[(k + 1) % 3], P + 3 * a[0], P + 3 * a[1], P + 3 * a[2]))
+            return 1;
+    }
+    return 0;
+}
+
+typedef struct {
+    uint32_t cell, face;
+} cell_face;
+
+static int cmp_cell(const void *pa, const void *pb)
+{
+    const cell_face *a = pa, *b = pb;
+    if (a->cell != b->cell)
+        return a->cell < b->cell ? -1 : 1;
+    return a->face < b->face ? -1 : a->face > b->face;
+}
+
+/* Counts pairs of faces that cross, using a uniform grid of the bounding
+ * box (each face in every cell its box touches). */
+static long self_intersections(const tg_mesh *r)
+{
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double avg = 0;
+    for (uint32_t v = 0; v < r->nverts; v++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], r->pos[3 * v + (uint32_t)k]);
+            hi[k] = fmax(hi[k], r->pos[3 * v + (uint32_t)k]);
+        }
+    for (uint32_t f = 0; f < r->nfaces; f++)
+        for (int k = 0; k < 3; k++) {
+            const double *a = &r->pos[3 * r->tri[3 * f + (uint32_t)k]];
+            const double *b = &r->pos[3 * r->tri[3 * f + (uint32_t)(k + 1) % 3]];
+            avg += sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                        (a[2] - b[2]) * (a[2] - b[2]));
+        }
+    avg /= 3.0 * r->nfaces;
+    double cs = 2 * avg;
+    int n[3];
+    for (int k = 0; k < 3; k++) {
+        double c = ceil((hi[k] - lo[k]) / cs) + 1;
+        n[k] = (int)fmin(c, 1000);
+    }
+    size_t cap = 1024, cnt = 0;
+    cell_face *cf = malloc(cap * sizeof *cf);
+    for (uint32_t f = 0; f < r->nfaces; f++) {
+        int c0[3], c1[3];
+        for (int k = 0; k < 3; k++) {
+            double mn = INFINITY, mx = -INFINITY;
+            for (int i = 0; i < 3; i++) {
+                double x = r->pos[3 * r->tri[3 * f + (uint32_t)i] + (uint32_t)k];
+                mn = fmin(mn, x);
+                mx = fmax(mx, x);
+            }
+            c0[k] = (int)fmin(n[k] - 1, floor((mn - lo[k]) / (hi[k] - lo[k] + 1e-300) * n[k]));
+            c1[k] = (int)fmin(n[k] - 1, floor((mx - lo[k]) / (hi[k] - lo[k] + 1e-300) * n[k]));
+        }
+        for (int x = c0[0]; x <= c1[0]; x++)
+            for (int y = c0[1]; y <= c1[1]; y++)
+                for (int z = c0[2]; z <= c1[2]; z++) {
+                    if (cnt == cap) {
+                        cap *= 2;
+                        cf = realloc(cf, cap * sizeof *cf);
+                    }
+                    if (!cf)
+                        die("out of memory");
+                    cf[cnt].cell = (uint32_t)((x * n[1] + y) * n[2] + z);
+                    cf[cnt].face = f;
+                    cnt++;
+                }
+    }
+    qsort(cf, cnt, sizeof *cf, cmp_cell);
+    long hits = 0;
+    /* a pair may meet in several cells: count it in the first cell where
+     * both faces' boxes start, approximated by counting each crossing pair
+     * once per cell and deduplicating through a small sorted list */
+    size_t pcap = 256, pn = 0;
+    uint64_t *pairs = malloc(pcap * sizeof *pairs);
+    for (size_t i = 0; i < cnt;) {
+        size_t j = i;
+        while (j < cnt && cf[j].cell == cf[i].cell)
+            j++;
+        for (size_t a = i; a < j; a++)
+            for (size_t b = a + 1; b < j; b++)
+                if (tris_cross(r, cf[a].face, cf[b].face)) {
+                    if (pn == pcap) {
+                        pcap *= 2;
+                        pairs = realloc(pairs, pcap * sizeof *pairs);
+                    }
+                    if (!pairs)
+                        die("out of memory");
+                    pairs[pn++] = (uint64_t)cf[a].face << 32 | cf[b].face;
+                }
+        i = j;
+    }
+    for (size_t i = 0; i < pn; i++) {
+        int seen = 0;
+        for (size_t k = 0; k < i && !seen; k++)
+            seen = pairs[k] == pairs[i];
+        hits += !seen;
+        if (pn > 2000 && hits > 1000)
+            break;
+    }
+    free(pairs);
+    free(cf);
+    return hits;
+}
+
+static void shell(const char *spec, double s, double h, const int res[2], int literal)
+{
+    tg_job job;
+    tg_shell sh;
+    tg_diag d;
+    tg_shell_kind kind;
+    int dep;
+    memset(&d, 0, sizeof d);
+    load(&job, spec, res);
+    if (tg_shell_build(job.mesh, &job.topo, &sh, &d))
+        die(d.msg);
+    double lim = tg_max_thickness(&job, &kind, &dep);
+    tg_mesh r = solid_mesh(&sh, job.mesh, s, h);
+    if (literal) {
+        /* OpenSCAD order: clockwise seen from outside */
+        printf("polyhedron(points = [\n");
+        for (uint32_t v = 0; v < r.nverts; v++)
+            printf("[%.17g, %.17g, %.17g]%s\n", r.pos[3 * v], r.pos[3 * v + 1],
+                   r.pos[3 * v + 2], v + 1 < r.nverts ? "," : "");
+        printf("], faces = [\n");
+        for (uint32_t f = 0; f < r.nfaces; f++)
+            printf("[%u, %u, %u]%s\n", r.tri[3 * f], r.tri[3 * f + 2], r.tri[3 * f + 1],
+                   f + 1 < r.nfaces ? "," : "");
+        printf("], convexity = 10);\n");
+    } else {
+        tg_topology t;
+        if (tg_mesh_topology(&r, &t))
+            die("out of memory");
+        printf("kind: %s\nmax_thickness: %.15g\nflip_limit: %.15g\n", tg_shell_kind_name(sh.kind),
+               lim, tg_shell_flip_limit(&sh, job.mesh));
+        printf("faces: %lu\neuler: %ld\nclosed: %d\norientable: %d\noriented: %d\n"
+               "manifold: %d\ndegenerate: %lu\nvolume: %.15g\n", (unsigned long)t.faces,
+               t.euler, t.closed, t.orientable, t.oriented, t.manifold_edges,
+               (unsigned long)t.degenerate_faces, t.volume);
+        int nc = components(&r);
+        printf("parts: %d\n", nc);
+        printf("self_intersections: %ld\n", self_intersections(&r));
+    }
+    free(r.pos);
+    free(r.tri);
+    tg_shell_free(&sh);
+    unload(&job);
+}
+
+int main(int argc, char **argv)
+{
+    int res[2] = {0, 0}, nargs = argc;
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--res") && i + 1 < argc) {
+            if (sscanf(argv[i + 1], "%dx%d", &res[0], &res[1]) != 2)
+                die("--res needs N0xN1");
+            if (nargs == argc)
+                nargs = i;
+        }
+    if (nargs >= 3 && !strcmp(argv[1], "quad")) {
+        quad(argv[2]);
+    } else if (nargs >= 5 && (!strcmp(argv[1], "shell") || !strcmp(argv[1], "literal"))) {
+        shell(argv[2], atof(argv[3]), atof(argv[4]), res, !strcmp(argv[1], "literal"));
+    } else {
+        fputs("usage: scadcheck quad SPEC | shell SPEC S H | literal SPEC S H [--res N0xN1]\n", stderr);
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,317 @@
+/* tests/unit.c - one small named test per behaviour of the core (cJSON
+ * style).  Built with AddressSanitizer and UBSan; prints "ok NAME" or
+ * "FAIL NAME: why" per test and "unit: done" at the end. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "expr.h"
+#include "job.h"
+#include "lattice.h"
+#include "lex.h"
+#include "mesh.h"
+#include "out.h"
+#include "spec.h"
+#include "topology.h"
+#include "toric.h"
+
+static int failures;
+static const char *current;
+
+#define CHECK(cond)                                                             \
+    do {                                                                        \
+        if (!(cond)) {                                                          \
+            printf("FAIL %s: %s (line %d)\n", current, #cond, __LINE__);        \
+            failures++;                                                         \
+            return;                                                             \
+        }                                                                       \
+    } while (0)
+
+#define TEST(name) static void name(void)
+
+static const char sphere_spec[] =
+    "name sphere\n"
+    "polygon (0,0) (1,0) (1,1) (0,1)\n"
+    "involution (y, x)\n"
+    "normals (1,1):t (-1,-1):1-t (1,-1):z (-1,1):zbar\n"
+    "point P0 (0,0) = E0 - E3\n"
+    "pair P1 (1,0) (0,1) cos E1 sin E2\n"
+    "point P2 (1,1) = E0 + E3\n";
+
+static const char moebius_spec[] =
+    "name moebius\n"
+    "polygon (1,0) (2,0) (0,2) (0,1)\n"
+    "involution (y, x)\n"
+    "normals (1,0):z (0,1):zbar (-1,-1):t\n"
+    "domain t [0, 1/2]\n"
+    "point P1 (1,1) = E0\n"
+    "pair P1 (2,0) (0,2) cos E1 sin E2\n"
+    "pair P0 (1,0) (0,1) cos E2 - E3 sin E2 + E3\n";
+
+static int parse(const char *text, tg_spec *s, tg_diag *d)
+{
+    memset(d, 0, sizeof *d);
+    return tg_spec_parse(text, strlen(text), "t.toric", NULL, 0, s, d);
+}
+
+static int build(const char *text, tg_spec *sp, tg_surface *s, tg_diag *d)
+{
+    if (parse(text, sp, d))
+        return -1;
+    return tg_surface_build(sp, s, d);
+}
+
+TEST(fmt_double_round_trips)
+{
+    double xs[] = {0.1, 1.0 / 3, 1e-300, 6.02214076e23, 123456789.123456789, -2.5, 4.0 / 3 * 3.14159265358979};
+    char buf[32];
+    for (size_t i = 0; i < sizeof xs / sizeof *xs; i++)
+        CHECK(strtod(tg_fmt_double(buf, xs[i]), NULL) == xs[i]);
+    CHECK(!strcmp(tg_fmt_double(buf, 0.1), "0.1"));
+    CHECK(!strcmp(tg_fmt_double(buf, -0.0), "0"));
+    CHECK(!strcmp(tg_fmt_double(buf, 2), "2"));
+}
+
+TEST(membuf_collects_output)
+{
+    tg_membuf b = {0};
+    tg_out o = {tg_membuf_write, &b, 0};
+    tg_out_str(&o, "a=");
+    tg_out_double(&o, 0.5);
+    tg_out_printf(&o, ";%d", 7);
+    CHECK(!o.failed && !strcmp(b.data, "a=0.5;7"));
+    tg_membuf_free(&b);
+}
+
+TEST(lexer_positions)
+{
+    tg_diag d = {0};
+    tg_lexer lx;
+    const char *src = "name x # comment\n  polygon (1,-2)";
+    tg_lex_init(&lx, src, strlen(src), &d);
+    CHECK(tg_tok_word(&lx.tok, "name") && lx.tok.loc.line == 1 && lx.tok.loc.col == 1);
+    tg_lex_next(&lx);
+    tg_lex_next(&lx);
+    CHECK(lx.tok.kind == TK_NEWLINE);
+    tg_lex_next(&lx);
+    CHECK(tg_tok_word(&lx.tok, "polygon") && lx.tok.loc.line == 2 && lx.tok.loc.col == 3);
+}
+
+static double eval_num(const char *src, int *err)
+{
+    tg_diag d = {0};
+    tg_lexer lx;
+    tg_value v;
+    tg_expr_env env = {NULL, 0};
+    tg_lex_init(&lx, src, strlen(src), &d);
+    *err = tg_expr_eval(&lx, &env, 1, &v) || v.is_point;
+    return v.v[0];
+}
+
+TEST(expr_precedence)
+{
+    int err;
+    CHECK(eval_num("-2^2", &err) == -4 && !err);
+    CHECK(eval_num("2^3^2", &err) == 512 && !err);
+    CHECK(eval_num("1/2 + 3*4", &err) == 12.5 && !err);
+    CHECK(fabs(eval_num("sqrt(2)^2", &err) - 2) < 1e-15 && !err);
+    CHECK(fabs(eval_num("cos(pi)", &err) + 1) < 1e-15 && !err);
+}
+
+TEST(expr_points)
+{
+    tg_diag d = {0};
+    tg_lexer lx;
+    tg_value v;
+    tg_expr_env env = {NULL, 0};
+    const char *src = "2*(E0 + E3)/4 - (0, 1, 0, 0)";
+    tg_lex_init(&lx, src, strlen(src), &d);
+    CHECK(!tg_expr_eval(&lx, &env, 1, &v));
+    CHECK(v.is_point && v.v[0] == 0.5 && v.v[1] == -1 && v.v[2] == 0 && v.v[3] == 0.5);
+}
+
+TEST(expr_errors)
+{
+    int err;
+    eval_num("sqrt(-1)", &err);
+    CHECK(err);
+    eval_num("1/0", &err);
+    CHECK(err);
+    eval_num("(-8)^(1/3)", &err);
+    CHECK(err);
+    eval_num("10^400", &err);
+    CHECK(err);
+}
+
+TEST(spec_defines_override)
+{
+    tg_define def = {"a=3"};
+    tg_spec s;
+    tg_diag d = {0};
+    const char *src = "name x\nparam a = 1\nparam b = a*2\npolygon (0,0) (1,0) (0,1)\n";
+    CHECK(!tg_spec_parse(src, strlen(src), "t", &def, 1, &s, &d));
+    CHECK(s.params[0].value == 3 && s.params[1].value == 6 && s.params[0].overridden);
+    tg_spec_free(&s);
+}
+
+TEST(lattice_polygon_facts)
+{
+    tg_lpt hex[] = {{0, 0}, {1, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 1}};
+    tg_polygon p;
+    int bad;
+    CHECK(tg_polygon_make(hex, 6, &p, &bad) == TG_POLY_OK);
+    CHECK(tg_polygon_vol2(&p) == 6 && tg_polygon_points(&p, NULL) == 7);
+    tg_lpt cone[] = {{-1, 0}, {1, 0}, {0, 1}};
+    CHECK(tg_polygon_make(cone, 3, &p, &bad) == TG_POLY_OK);
+    CHECK(tg_polygon_theta_vol2(&p, 2) == 2 && tg_polygon_theta_vol2(&p, 0) == 1);
+    tg_lpt cw[] = {{0, 0}, {0, 1}, {1, 0}};
+    CHECK(tg_polygon_make(cw, 3, &p, &bad) == TG_POLY_OK && tg_polygon_vol2(&p) == 1);
+    tg_lpt star[] = {{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}};
+    CHECK(tg_polygon_make(star, 5, &p, &bad) == TG_POLY_NOT_CONVEX && bad == 2);
+}
+
+TEST(sphere_points_and_normals)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    CHECK(!build(sphere_spec, &sp, &s, &d));
+    for (int i = 0; i <= 10; i++) {
+        double q[2] = {i / 10.0, i * 0.7}, p[3], n[3];
+        CHECK(tg_surface_point(&s, q, p, NULL, NULL));
+        CHECK(fabs(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - 1) < 1e-14);
+        if (i > 0 && i < 10) {
+            CHECK(tg_surface_normal(&s, q, n));
+            CHECK(fabs(fabs(n[0] * p[0] + n[1] * p[1] + n[2] * p[2]) - 1) < 1e-13);
+        }
+    }
+    double pole[2] = {0, 1.0}, n[3], k1, k2, mid[2] = {0.3, 2};
+    CHECK(!tg_surface_normal(&s, pole, n)); /* p_phi vanishes at the pole */
+    CHECK(tg_surface_normal_limit(&s, pole, 1, n));
+    CHECK(fabs(fabs(n[2]) - 1) < 1e-14);
+    CHECK(tg_surface_curvatures(&s, mid, &k1, &k2) && fabs(fabs(k1) - 1) < 1e-12 && fabs(k1 - k2) < 1e-12);
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
+TEST(edges_from_structure)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    CHECK(!build(sphere_spec, &sp, &s, &d));
+    CHECK(tg_surface_edge(&s, 0) == TG_EDGE_POINT && tg_surface_edge(&s, 1) == TG_EDGE_POINT);
+    CHECK(tg_surface_edge(&s, 0.5) == TG_EDGE_PLAIN);
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+    CHECK(!build(moebius_spec, &sp, &s, &d));
+    CHECK(tg_surface_edge(&s, 0) == TG_EDGE_FOLD && tg_surface_edge(&s, 0.5) == TG_EDGE_PLAIN);
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
+TEST(describe_reads_like_the_paper)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    char buf[512];
+    CHECK(!build(sphere_spec, &sp, &s, &d));
+    tg_surface_describe(&s, buf, sizeof buf);
+    CHECK(!strcmp(buf, "P0 B0^2(t) + B1^2(t) (P1c cos φ + P1s sin φ) + P2 B2^2(t)"));
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
+TEST(moebius_mesh_topology)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    tg_topology t;
+    CHECK(!build(moebius_spec, &sp, &s, &d));
+    tg_mesh *m = tg_mesh_build(&s, 4, 16, &d);
+    CHECK(m && !tg_mesh_topology(m, &t));
+    CHECK(t.euler == 0 && !t.orientable && t.boundary_components == 1 && !t.closed);
+    /* the core row is glued: 8 vertices, not 16 */
+    CHECK(t.vertices == 8 + 4 * 16);
+    tg_mesh_free(m);
+    CHECK(!tg_mesh_build(&s, 4, 15, &d)); /* a fold needs an even count */
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
+TEST(sphere_mesh_is_outward)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    tg_topology t;
+    CHECK(!build(sphere_spec, &sp, &s, &d));
+    tg_mesh *m = tg_mesh_build(&s, 8, 16, &d);
+    CHECK(m && !tg_mesh_topology(m, &t));
+    CHECK(t.euler == 2 && t.oriented && t.closed && t.volume > 0 && t.degenerate_faces == 0);
+    CHECK(t.vertices == 2 + 7 * 16);
+    for (uint32_t a = 0; a < m->nattrs; a++)
+        CHECK(fabs(m->normal[3 * a] * m->normal[3 * a] + m->normal[3 * a + 1] * m->normal[3 * a + 1] +
+                   m->normal[3 * a + 2] * m->normal[3 * a + 2] - 1) < 1e-12);
+    tg_mesh_free(m);
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
+TEST(empty_input_every_entry_point)
+{
+    tg_spec sp;
+    tg_diag d;
+    tg_polygon p;
+    int bad;
+    CHECK(parse("", &sp, &d) == -1 && d.set);
+    CHECK(tg_spec_parse(NULL, 0, "e", NULL, 0, &sp, &d) == -1);
+    CHECK(tg_polygon_make(NULL, 0, &p, &bad) == TG_POLY_TOO_FEW);
+    memset(&d, 0, sizeof d);
+    CHECK(tg_mesh_build(NULL, 8, 8, &d) == NULL && d.set);
+    tg_mesh empty;
+    memset(&empty, 0, sizeof empty);
+    tg_topology t;
+    CHECK(!tg_mesh_topology(&empty, &t) && t.vertices == 0 && t.euler == 0 && t.area == 0);
+    uint32_t *loops, *starts;
+    CHECK(tg_mesh_boundary_loops(&empty, &loops, &starts) == 0);
+    free(loops);
+    free(starts);
+    tg_membuf b = {0};
+    tg_out o = {tg_membuf_write, &b, 0};
+    tg_job job;
+    memset(&job, 0, sizeof job);
+    job.mesh = &empty;
+    job.topo = t;
+    CHECK(!tg_write_obj(&o, &job, &d));
+    tg_membuf_free(&b);
+    tg_spec_free(&sp);
+    tg_mesh_free(NULL);
+}
+
+int main(void)
+{
+    static const struct {
+        const char *name;
+        void (*fn)(void);
+    } tests[] = {
+#define T(x) {#x, x}
+        T(fmt_double_round_trips), T(membuf_collects_output), T(lexer_positions),
+        T(expr_precedence), T(expr_points), T(expr_errors), T(spec_defines_override),
+        T(lattice_polygon_facts), T(sphere_points_and_normals), T(edges_from_structure),
+        T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
+        T(empty_input_every_entry_point),
+    };
+    for (size_t i = 0; i < sizeof tests / sizeof *tests; i++) {
+        int before = failures;
+        current = tests[i].name;
+        tests[i].fn();
+        if (failures == before)
+            printf("ok %s\n", tests[i].name);
+    }
+    printf("unit: done\n");
+    return failures != 0;
+}
