@@ -180,11 +180,17 @@ int main(int argc, char **argv)
     const char *out = argv[i++];
     unsigned n = (unsigned)(argc - i);
     image *in = calloc(n, sizeof *in);
-    if (!in)
+    if (!in) {
+        fprintf(stderr, "contactsheet: out of memory\n");
         return 1;
+    }
     for (unsigned k = 0; k < n; k++)
-        if (load(argv[i + (int)k], &in[k]))
+        if (load(argv[i + (int)k], &in[k])) {
+            while (k--)
+                free(in[k].rgb);
+            free(in);
             return 1;
+        }
     if (!cols)
         cols = (unsigned)ceil(sqrt((double)n));
     unsigned rows = (n + cols - 1) / cols;
@@ -194,8 +200,13 @@ int main(int argc, char **argv)
     sheet.w = GAP + cols * (tile_w + GAP);
     sheet.h = GAP + rows * (tile_h + LABEL_H + GAP);
     sheet.rgb = malloc((size_t)sheet.w * sheet.h * 3);
-    if (!sheet.rgb)
+    if (!sheet.rgb) {
+        fprintf(stderr, "contactsheet: out of memory\n");
+        for (unsigned k = 0; k < n; k++)
+            free(in[k].rgb);
+        free(in);
         return 1;
+    }
     memset(sheet.rgb, 255, (size_t)sheet.w * sheet.h * 3);
     for (unsigned k = 0; k < n; k++) {
         unsigned x = GAP + (k % cols) * (tile_w + GAP);

@@ -1,8 +1,10 @@
 /* describe.c - the parametrization in the paper's notation (for `info`). */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "out.h"
 #include "toric.h"
 
 typedef struct {
@@ -27,15 +29,29 @@ static void put(text *t, const char *fmt, ...)
 
 /* Greek letters for the usual angle names, so the output reads like the
  * paper. */
+static const char *const greek[][2] = {
+    {"phi", "φ"}, {"alpha", "α"}, {"beta", "β"}, {"theta", "θ"}, {"psi", "ψ"},
+};
+
 static const char *display(const char *name)
 {
-    static const char *const map[][2] = {
-        {"phi", "φ"}, {"alpha", "α"}, {"beta", "β"}, {"theta", "θ"}, {"psi", "ψ"},
-    };
-    for (size_t i = 0; i < sizeof map / sizeof *map; i++)
-        if (!strcmp(name, map[i][0]))
-            return map[i][1];
+    for (size_t i = 0; i < sizeof greek / sizeof *greek; i++)
+        if (!strcmp(name, greek[i][0]))
+            return greek[i][1];
     return name;
+}
+
+/* A label such as "Palpha" prints as "Pα". */
+static void label(text *t, const char *l)
+{
+    for (size_t i = 0; i < sizeof greek / sizeof *greek; i++) {
+        size_t n = strlen(l), k = strlen(greek[i][0]);
+        if (n > k && !strcmp(l + n - k, greek[i][0])) {
+            put(t, "%.*s%s", (int)(n - k), l, greek[i][1]);
+            return;
+        }
+    }
+    put(t, "%s", l);
 }
 
 /* Appends "c var" to a linear form; returns whether nothing was written. */
@@ -63,7 +79,11 @@ static void real_factor(text *t, const tg_surface *s, const tg_term *term)
         if (s->forms[i].kind == TG_FORM_1MT) i1 = i;
     }
     if (it >= 0 && i1 >= 0) {
-        put(t, "B%d^%d(t)", term->e[it], term->e[it] + term->e[i1]);
+        int n = term->e[it] + term->e[i1];
+        if (n == 1)
+            put(t, "%s", term->e[it] ? "t" : "(1-t)");
+        else
+            put(t, "B%d^%d(t)", term->e[it], n);
         return;
     }
     if (it >= 0) {
@@ -71,21 +91,29 @@ static void real_factor(text *t, const tg_surface *s, const tg_term *term)
         else if (term->e[it] > 1) put(t, "t^%d", term->e[it]);
         return;
     }
-    if (term->coef != 1)
-        put(t, "%g ", term->coef);
+    int nfactor = 0;
+    if (term->coef != 1) {
+        char num[32];
+        put(t, "%s", tg_fmt_double(num, term->coef));
+        nfactor++;
+    }
     for (int i = 0; i < s->nforms; i++) {
         if (!term->e[i])
             continue;
+        if (nfactor++)
+            put(t, " ");
         const tg_form *f = &s->forms[i];
-        put(t, "(");
+        int bare = !f->a && (f->n.x == 0) + (f->n.y == 0) == 1 && abs(f->n.x + f->n.y) == 1 &&
+                   f->n.x + f->n.y > 0;
         int first = 1;
+        put(t, bare ? "" : "(");
         first = linear_part(t, f->n.x, "x", first);
         first = linear_part(t, f->n.y, "y", first);
         if (first)
             put(t, "%d", f->a);
         else if (f->a)
             put(t, " %c %d", f->a < 0 ? '-' : '+', f->a < 0 ? -f->a : f->a);
-        put(t, ")");
+        put(t, bare ? "" : ")");
         if (term->e[i] > 1)
             put(t, "^%d", term->e[i]);
     }
@@ -125,7 +153,7 @@ void tg_surface_describe(const tg_surface *s, char *buf, size_t size)
         if (k)
             put(&t, " + ");
         if (!term->pair) {
-            put(&t, "%s", term->label);
+            label(&t, term->label);
             if (has_real(s, term)) {
                 put(&t, " ");
                 real_factor(&t, s, term);
@@ -136,9 +164,13 @@ void tg_surface_describe(const tg_surface *s, char *buf, size_t size)
             real_factor(&t, s, term);
             put(&t, " ");
         }
-        put(&t, "(%sc cos %s", term->label, two ? "(" : "");
+        put(&t, "(");
+        label(&t, term->label);
+        put(&t, "c cos %s", two ? "(" : "");
         angle_arg(&t, s, term);
-        put(&t, "%s + %ss sin %s", two ? ")" : "", term->label, two ? "(" : "");
+        put(&t, "%s + ", two ? ")" : "");
+        label(&t, term->label);
+        put(&t, "s sin %s", two ? "(" : "");
         angle_arg(&t, s, term);
         put(&t, "%s)", two ? ")" : "");
     }

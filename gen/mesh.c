@@ -159,14 +159,6 @@ static void canon(const tg_surface *s, const grid *g, int *i, int *j)
         *j %= g->n1 / 2;
 }
 
-static int node_normal(mbuild *b, const double q[2], int i, const grid *g, double n[3])
-{
-    if (tg_surface_normal(b->s, q, n))
-        return 1;
-    /* p_u x p_v vanishes at an isolated point: take the limit from inside. */
-    return tg_surface_normal_limit(b->s, q, i < g->n0 ? 1 : -1, n);
-}
-
 static int make_grid_vertices(mbuild *b, grid *g)
 {
     const tg_surface *s = b->s;
@@ -178,7 +170,10 @@ static int make_grid_vertices(mbuild *b, grid *g)
             double q[2] = {g->a[i], g->b[j]}, p[3], n[3] = {0, 0, 0}, uv[2];
             g->aid[k] = UINT32_MAX;
             if (g->row[i] != TG_EDGE_POINT) {
-                node_normal(b, q, i, g, n);
+                /* Where p_u x p_v vanishes off a collapsed row (a pinch
+                 * point) there is no normal: the corners there get their
+                 * own faces' normals (patch_missing_normals). */
+                tg_surface_normal(s, q, n);
                 to_uv(s, q, uv);
                 if ((g->aid[k] = add_attr(b, uv, n)) == UINT32_MAX)
                     return -1;

@@ -242,8 +242,8 @@ static void put_control(tg_out *o, const tg_job *job, int want_net,
 }
 
 /* Iso-parameter intervals for one parameter: every 15 degrees on an angle
- * (psi covers the projective line in pi), 8 across a t-range, 3 per lattice
- * unit on a polygon. */
+ * (psi covers the projective line in pi), 8 per unit of t, 3 per lattice
+ * unit on a polygon; at least 1. */
 static int iso_count(const tg_param *p)
 {
     double len = p->hi - p->lo;
@@ -257,15 +257,16 @@ static int iso_count(const tg_param *p)
         n = (int)floor(3 * len + 0.5);
         break;
     default:
-        n = 8;
+        n = (int)floor(8 * len + 0.5);
         break;
     }
     return n < 1 ? 1 : n;
 }
 
-/* Mean length in space of a unit step in u (k = 0) or v (k = 1), over the
- * mesh triangles weighted by their uv area: the columns of the Jacobian
- * that maps each triangle's uv edges onto its space edges. */
+/* Typical length in space of a unit step in u (k = 0) or v (k = 1): the
+ * column of the Jacobian that maps each triangle's uv edges onto its space
+ * edges, averaged over the surface area (weights uv area times length), so
+ * the fast, large parts of an uneven parametrization count most. */
 static double uv_speed(const tg_mesh *m, int k)
 {
     double sum = 0, wsum = 0;
@@ -291,8 +292,8 @@ static double uv_speed(const tg_mesh *m, int k)
             double j = e[0][c] * c0 + e[1][c] * c1;
             len2 += j * j;
         }
-        sum += sqrt(len2) * fabs(det);
-        wsum += fabs(det);
+        sum += len2 * fabs(det);
+        wsum += sqrt(len2) * fabs(det);
     }
     return wsum > 0 ? sum / wsum : 0;
 }

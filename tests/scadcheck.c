@@ -433,13 +433,12 @@ static void shell(const char *spec, double s, double h, const int res[2], int li
     tg_job job;
     tg_shell sh;
     tg_diag d;
-    tg_shell_kind kind;
-    int dep;
     memset(&d, 0, sizeof d);
     load(&job, spec, res);
     if (tg_shell_build(job.mesh, &job.topo, &sh, &d))
         die(d.msg);
-    double lim = tg_max_thickness(&job, &kind, &dep);
+    tg_thickness th;
+    tg_thickness_limits(&job, &th);
     tg_mesh r = solid_mesh(&sh, job.mesh, s, h);
     if (literal) {
         /* OpenSCAD order: clockwise seen from outside */
@@ -456,8 +455,8 @@ static void shell(const char *spec, double s, double h, const int res[2], int li
         tg_topology t;
         if (tg_mesh_topology(&r, &t))
             die("out of memory");
-        printf("kind: %s\nmax_thickness: %.15g\nflip_limit: %.15g\n", tg_shell_kind_name(sh.kind),
-               lim, tg_shell_flip_limit(&sh, job.mesh));
+        printf("kind: %s\nmax_thickness: %.15g\ncurvature_limit: %.15g\nflip_limit: %.15g\n",
+               tg_shell_kind_name(sh.kind), th.limit, th.curvature, th.flip);
         printf("faces: %lu\neuler: %ld\nclosed: %d\norientable: %d\noriented: %d\n"
                "manifold: %d\ndegenerate: %lu\nvolume: %.15g\n", (unsigned long)t.faces,
                t.euler, t.closed, t.orientable, t.oriented, t.manifold_edges,

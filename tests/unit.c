@@ -292,6 +292,54 @@ TEST(empty_input_every_entry_point)
     tg_mesh_free(NULL);
 }
 
+/* Exact corner normals point to the same side as their own face, for every
+ * catalogue surface: seams, poles, the Moebius core and singular points get
+ * the right normal on each corner. */
+TEST(catalogue_normals_agree_with_faces)
+{
+    static const char *const names[] = {
+        "plane", "sphere", "cone", "moebius", "cubic_revolution", "cross_cap", "ring_cyclide",
+        "horn2_cyclide", "spindle_cyclide", "horn1_cyclide", "horn2_biangle", "horn1_part", "torus",
+        "torus_deformed", "pear", "pear_inclined", "bezier_triangle", "bezier_quad", "hexagon_patch",
+    };
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        char path[128];
+        tg_spec sp;
+        tg_surface s;
+        tg_diag d = {0};
+        snprintf(path, sizeof path, "scenes/%s.toric", names[k]);
+        CHECK(!tg_spec_load(path, NULL, 0, &sp, &d));
+        CHECK(!tg_surface_build(&sp, &s, &d));
+        tg_mesh *m = tg_mesh_build(&s, 24, 48, &d);
+        CHECK(m);
+        uint32_t bad = 0, poor = 0;
+        for (uint32_t f = 0; f < m->nfaces; f++) {
+            const double *a = m->pos + 3 * m->tri[3 * f], *b = m->pos + 3 * m->tri[3 * f + 1],
+                         *c = m->pos + 3 * m->tri[3 * f + 2];
+            double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            double fn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+            double len = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
+            /* next to a singular point (pinch, apex) the normal turns within
+             * one face, so only the share of poor corners is bounded there */
+            int near_singular = 0;
+            for (int j = 0; j < 3; j++)
+                near_singular |= m->vflags[m->tri[3 * f + j]] & TG_VERT_SINGULAR;
+            for (int j = 0; j < 3; j++) {
+                const double *n = m->normal + 3 * m->tri_attr[3 * f + j];
+                double dot = (n[0] * fn[0] + n[1] * fn[1] + n[2] * fn[2]) / len;
+                bad += !(dot > 0) && !near_singular;
+                poor += !(dot > 0.9);
+            }
+        }
+        if (bad || poor > m->nfaces * 3 / 100)
+            printf("  %s: %u corners against their face, %u poor\n", names[k], bad, poor);
+        CHECK(bad == 0 && poor <= m->nfaces * 3 / 100);
+        tg_mesh_free(m);
+        tg_surface_free(&s);
+        tg_spec_free(&sp);
+    }
+}
+
 int main(void)
 {
     static const struct {
@@ -303,7 +351,7 @@ int main(void)
         T(expr_precedence), T(expr_points), T(expr_errors), T(spec_defines_override),
         T(lattice_polygon_facts), T(sphere_points_and_normals), T(edges_from_structure),
         T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
-        T(empty_input_every_entry_point),
+        T(empty_input_every_entry_point), T(catalogue_normals_agree_with_faces),
     };
     for (size_t i = 0; i < sizeof tests / sizeof *tests; i++) {
         int before = failures;

@@ -1,0 +1,248 @@
+# tests/scad.sh - OpenSCAD libraries and printable solids (sourced by
+# tests/run.sh after tests/lib.sh: check, pass, fail, $TG, $TMP).
+#
+# For each printable catalogue surface, at two or three thicknesses, the
+# solid of lib/NAME.scad is rendered by the real openscad and checked by
+# admesh, by the generator's own topology (build/scadcheck), inside a CGAL
+# difference(), and its volume against references that never look at the
+# mesh: closed forms for the sphere and torus, Steiner's formulas with
+# area and curvature integrals by quadrature of the exact parametrization
+# for the others.
+SC=build/scadcheck
+SOLIDS="moebius pear pear_inclined sphere torus cone horn2_biangle"
+SCALE=20
+
+if ! command -v openscad >/dev/null || ! command -v admesh >/dev/null; then
+    fail scad-tools "openscad and admesh are needed (apt-get install openscad admesh)"
+    return 0 2>/dev/null || exit 0
+fi
+if ! make -s build/scadcheck >"$TMP/make.log" 2>&1; then
+    fail scad-build "$(tail -5 "$TMP/make.log")"
+    return 0 2>/dev/null || exit 0
+fi
+
+# key NAME FILE: the value of "NAME: value" in FILE
+key() { awk -v k="$1:" '$1 == k { print $2; exit }' "$2"; }
+# admesh_val LABEL FILE: the number after "LABEL :" in admesh output
+admesh_val() { sed -n "s/^$1 *: *\([-0-9.]*\).*/\1/p" "$2" | head -1 | awk '{print $1}'; }
+# rel_ok GOT WANT TOL: |got/want - 1| <= tol
+rel_ok() { awk -v g="$1" -v w="$2" -v t="$3" 'BEGIN { e = g / w - 1; if (e < 0) e = -e; exit !(w != 0 && e <= t) }'; }
+calc() { awk "BEGIN { printf \"%.12g\", $1 }"; }
+
+# openscad_ok NAME SCAD STL: renders without warning or error
+openscad_ok() {
+    if ! openscad -o "$3" "$2" >"$3.log" 2>&1; then
+        fail "$1" "openscad failed: $(grep -m3 -E 'ERROR|WARNING' "$3.log")"
+        return 1
+    fi
+    if grep -qE 'WARNING|ERROR|not closed' "$3.log"; then
+        fail "$1" "openscad: $(grep -m3 -E 'WARNING|ERROR|not closed' "$3.log")"
+        return 1
+    fi
+    return 0
+}
+
+# admesh_ok NAME STL PARTS: admesh finds a clean closed solid of PARTS parts
+# and positive volume (-d only counts the parts: nothing may be reversed)
+admesh_ok() {
+    admesh -e -d "$2" >"$2.admesh" 2>&1
+    local back disc rev parts vol deg
+    back=$(admesh_val "Backwards edges" "$2.admesh")
+    disc=$(sed -n 's/^Total disconnected facets *: *\([0-9]*\).*/\1/p' "$2.admesh")
+    rev=$(admesh_val "Facets reversed" "$2.admesh")
+    deg=$(admesh_val "Degenerate facets" "$2.admesh")
+    parts=$(admesh_val "Number of parts" "$2.admesh")
+    vol=$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/\1/p' "$2.admesh")
+    if [ "$back" = 0 ] && [ "$disc" = 0 ] && [ "$rev" = 0 ] && [ "$deg" = 0 ] &&
+        [ "$parts" = "$3" ] && awk -v v="$vol" 'BEGIN { exit !(v > 0) }'; then
+        echo "$vol"
+        return 0
+    fi
+    fail "$1" "admesh: backwards $back, disconnected $disc, reversed $rev, degenerate $deg, parts $parts (want $3), volume $vol"
+    return 1
+}
+
+# ---- references by quadrature (scale 1) ----------------------------------
+for n in $SOLIDS; do
+    [ -f "scenes/$n.toric" ] || { fail "scad-$n" "scenes/$n.toric missing"; continue; }
+    $SC quad "scenes/$n.toric" >"$TMP/$n.quad" 2>&1 || fail "quad-$n" "$(cat "$TMP/$n.quad")"
+    $TG info "scenes/$n.toric" >"$TMP/$n.info" 2>&1 || fail "info-$n" "$(tail -3 "$TMP/$n.info")"
+done
+
+# MATH.md section 1/5 conventions: the quadrature itself against the paper's values
+rel_ok "$(key area "$TMP/moebius.quad")" 7.73426792071840 1e-10 &&
+    rel_ok "$(key int_K "$TMP/moebius.quad")" -1.53767145658317 1e-9 &&
+    pass quad-moebius-reference || fail quad-moebius-reference "$(cat "$TMP/moebius.quad")"
+rel_ok "$(key volume "$TMP/pear.quad")" 3.73350021158590 1e-10 &&
+    rel_ok "$(key int_H "$TMP/pear.quad")" 13.6510255306770 1e-10 &&
+    pass quad-pear-reference || fail quad-pear-reference "$(cat "$TMP/pear.quad")"
+
+# ---- max_thickness against MATH.md section 5 -------------------------------
+# curvature-limited surfaces: the limit is the exact smallest radius
+for pair in sphere:1 torus:3 pear:0.144927536232 pear_inclined:0.137718070998 \
+            torus_deformed:1.235645055636 ring_cyclide:1; do
+    n=${pair%%:*} want=${pair#*:}
+    [ -f "scenes/$n.toric" ] || continue
+    got=$($TG info "scenes/$n.toric" | awk '$1 == "max_thickness:" { print $2 }')
+    rel_ok "$got" "$want" 1e-9 && pass "max-thickness-$n" ||
+        fail "max-thickness-$n" "max_thickness $got, MATH.md $want"
+done
+# Moebius: 2 x min principal radius 0.0832792894; this mesh's faces turn
+# over a little earlier, and the reported limit must not exceed either
+$SC shell scenes/moebius.toric 1 0.01 >"$TMP/moebius.lim" 2>&1
+got=$(key curvature_limit "$TMP/moebius.lim") lim=$(key max_thickness "$TMP/moebius.lim")
+if rel_ok "$got" 0.1665585788 1e-8 && awk -v l="$lim" 'BEGIN { exit !(l > 0.15 && l <= 0.1665585788) }'; then
+    pass max-thickness-moebius
+else
+    fail max-thickness-moebius "curvature limit $got (want 0.1665585788), max_thickness $lim"
+fi
+
+# ---- the solids ------------------------------------------------------------
+# expected volume at scale S and thickness H of surface n, kind k
+reference_volume() {
+    local n=$1 k=$2 S=$3 H=$4 q="$TMP/$1.quad" h
+    h=$(calc "$H / $S")
+    case "$n:$k" in
+    sphere:hollow) calc "4 * atan2(0, -1) / 3 * ($S^3 - ($S - $H)^3)" ;;
+    torus:hollow)  # R = 4, r = 3 (MATH.md 3.8); inward: tube radius r - h
+        calc "2 * atan2(0, -1)^2 * 4 * (9 - (3 - $h)^2) * $S^3" ;;
+    *:hollow)
+        if [ "$H" = 0 ]; then calc "$(key volume "$q") * $S^3"
+        else calc "($(key area "$q") * $h - $h^2 * $(key int_H "$q") + $h^3 / 3 * $(key int_K "$q")) * $S^3"; fi ;;
+    *) calc "($(key area "$q") * $h + $h^3 / 12 * $(key int_K "$q")) * $S^3" ;;
+    esac
+}
+
+# solid_case NAME H: every check of one solid
+solid_case() {
+    local n=$1 H=$2 S=$SCALE kind parts euler tol want id=$1-$2
+    local dir="$TMP/solid-$id"
+    mkdir -p "$dir"
+    kind=$(key shell "$TMP/$n.info")
+    case "$kind" in
+    hollow) parts=1; [ "$H" != 0 ] && parts=2 ;;
+    slab | one-sided) parts=1 ;;
+    *) fail "solid-$id" "unexpected shell kind '$kind'"; return ;;
+    esac
+    # euler of the whole solid: twice the surface's (double cover / two walls)
+    euler=$(( 2 * $(key euler "$TMP/$n.info") ))
+    [ "$kind" = hollow ] && [ "$H" = 0 ] && euler=$(key euler "$TMP/$n.info")
+
+    printf 'use <%s/lib/%s.scad>\ntoric_%s(scale = %s, thickness = %s);\n' "$PWD" "$n" "$n" "$S" "$H" >"$dir/a.scad"
+    openscad_ok "openscad-$id" "$dir/a.scad" "$dir/a.stl" || return
+    local vol_scad vol_tg
+    vol_scad=$(admesh_ok "admesh-$id" "$dir/a.stl" "$parts") || return
+    pass "openscad-admesh-$id"
+
+    # the generator's own view of the same solid
+    $SC shell "scenes/$n.toric" "$S" "$H" >"$dir/shell" 2>&1
+    local ok=1 why=""
+    [ "$(key closed "$dir/shell")" = 1 ] && [ "$(key oriented "$dir/shell")" = 1 ] &&
+        [ "$(key manifold "$dir/shell")" = 1 ] && [ "$(key degenerate "$dir/shell")" = 0 ] || { ok=0; why="not a closed oriented manifold;"; }
+    [ "$(key euler "$dir/shell")" = "$euler" ] || { ok=0; why="$why euler $(key euler "$dir/shell") want $euler;"; }
+    [ "$(key parts "$dir/shell")" = "$parts" ] || { ok=0; why="$why parts $(key parts "$dir/shell");"; }
+    [ "$(key self_intersections "$dir/shell")" = 0 ] || { ok=0; why="$why $(key self_intersections "$dir/shell") crossing face pairs;"; }
+    # every shell closed and orientable, euler 2 (sphere-like) or 0 (torus-like)
+    if grep '^shell[0-9]' "$dir/shell" | grep -vqE 'closed 1 orientable 1 oriented 1 manifold 1'; then
+        ok=0; why="$why a shell is not closed/orientable;"
+    fi
+    rel_ok "$(key volume "$dir/shell")" "$vol_scad" 1e-4 || { ok=0; why="$why own volume $(key volume "$dir/shell") vs openscad $vol_scad;"; }
+    [ $ok = 1 ] && pass "topology-$id" || fail "topology-$id" "$why"
+
+    # toricgen stl: the same solid without OpenSCAD
+    if $TG stl "scenes/$n.toric" --scale "$S" --thickness "$H" -o "$dir/b.stl" 2>"$dir/b.err" &&
+        vol_tg=$(admesh_ok "stl-$id" "$dir/b.stl" "$parts"); then
+        rel_ok "$vol_tg" "$vol_scad" 1e-5 && pass "stl-$id" || fail "stl-$id" "volume $vol_tg vs openscad $vol_scad"
+    else
+        [ -s "$dir/b.err" ] && fail "stl-$id" "$(cat "$dir/b.err")"
+    fi
+
+    # volume against the independent reference
+    want=$(reference_volume "$n" "$kind" "$S" "$H")
+    case "$n" in sphere | torus) tol=0.005 ;; *) tol=0.01 ;; esac
+    rel_ok "$vol_scad" "$want" "$tol" && pass "volume-$id" ||
+        fail "volume-$id" "openscad $vol_scad, reference $want (tolerance $tol)"
+
+    # CGAL: a difference() with a cube must see a closed mesh
+    printf 'use <%s/lib/%s.scad>\ndifference() {\n  toric_%s(scale = %s, thickness = %s);\n  translate([0, 0, -1000]) cube(2000);\n}\n' \
+        "$PWD" "$n" "$n" "$S" "$H" >"$dir/c.scad"
+    openscad_ok "cgal-$id" "$dir/c.scad" "$dir/c.stl" && pass "cgal-$id"
+}
+
+running=0
+for n in $SOLIDS; do
+    [ -f "$TMP/$n.info" ] || continue
+    L=$(calc "$SCALE * $(key max_thickness "$TMP/$n.info")")
+    case "$(key shell "$TMP/$n.info")" in
+    hollow) hs="0 $(calc "0.3 * $L") $(calc "0.9 * $L")" ;;
+    *) hs="$(calc "0.3 * $L") $(calc "0.9 * $L")" ;;
+    esac
+    for H in $hs; do
+        H=$(printf '%.4g' "$H")
+        solid_case "$n" "$H" >"$TMP/case-$n-$H.out" 2>&1 &
+        # two at a time: openscad and CGAL are single-threaded
+        running=$((running + 1))
+        if [ $running -ge 2 ]; then wait -n; running=$((running - 1)); fi
+    done
+done
+wait
+# the counts were written by the subshells; show their lines in order
+for f in "$TMP"/case-*.out; do cat "$f"; done
+
+# ---- limits and refusals --------------------------------------------------
+L=$(calc "$SCALE * $(key max_thickness "$TMP/moebius.info")")
+printf 'use <%s/lib/moebius.scad>\ntoric_moebius(scale = %s, thickness = %s);\n' "$PWD" "$SCALE" "$(calc "1.01 * $L")" >"$TMP/over.scad"
+if openscad -o "$TMP/over.stl" "$TMP/over.scad" >"$TMP/over.log" 2>&1 || ! grep -q "outside the safe range" "$TMP/over.log"; then
+    fail scad-assert-beyond-limit "$(tail -3 "$TMP/over.log")"
+else
+    pass scad-assert-beyond-limit
+fi
+printf 'use <%s/lib/moebius.scad>\ntoric_moebius(scale = %s, thickness = 0);\n' "$PWD" "$SCALE" >"$TMP/zero.scad"
+if openscad -o "$TMP/zero.stl" "$TMP/zero.scad" >"$TMP/zero.log" 2>&1 || ! grep -q "outside the safe range" "$TMP/zero.log"; then
+    fail scad-assert-open-zero "$(tail -3 "$TMP/zero.log")"
+else
+    pass scad-assert-open-zero
+fi
+if $TG stl scenes/pear.toric --scale 20 --thickness 3 -o "$TMP/bad.stl" 2>"$TMP/bad.err" || [ -e "$TMP/bad.stl" ] ||
+    ! grep -q "safe range" "$TMP/bad.err"; then
+    fail stl-rejects-beyond-limit "$(cat "$TMP/bad.err")"
+else
+    pass stl-rejects-beyond-limit
+fi
+if [ -f scenes/cross_cap.toric ]; then
+    grep -q "NOT PRINTABLE" lib/cross_cap.scad && pass scad-cross-cap-note || fail scad-cross-cap-note "no note in lib/cross_cap.scad"
+    if $TG stl scenes/cross_cap.toric --scale 20 --thickness 0.01 -o "$TMP/cc.stl" 2>"$TMP/cc.err"; then
+        fail stl-cross-cap-refused "wrote a solid of a self-crossing surface"
+    else
+        pass stl-cross-cap-refused
+    fi
+fi
+
+# ---- file format ------------------------------------------------------------
+f=lib/moebius.scad
+if grep -q '^module toric_moebius(scale = [0-9.]*, thickness = [0-9.]*) {' $f &&
+    grep -q '^function toric_moebius_vnf(scale = [0-9.]*, thickness = [0-9.]*) =' $f &&
+    grep -q '^function toric_moebius_max_thickness(' $f &&
+    ! awk '/^function _toric_moebius_faces/ { f = 1; next } f && /^\]/ { f = 0 } f && !/^\[[0-9]+, [0-9]+, [0-9]+\],?$/ { bad = 1 } END { exit !bad }' $f; then
+    pass scad-format
+else
+    fail scad-format "module/function signatures or one-face-per-line layout"
+fi
+
+# regenerating gives byte-identical files (and lib/ is up to date)
+mkdir -p "$TMP/r1" "$TMP/r2"
+same=1
+for s in scenes/*.toric; do
+    n=$(basename "$s" .toric)
+    $TG scad "$s" -o "$TMP/r1/$n.scad" && $TG scad "$s" -o "$TMP/r2/$n.scad" || { same=0; continue; }
+    cmp -s "$TMP/r1/$n.scad" "$TMP/r2/$n.scad" && cmp -s "$TMP/r1/$n.scad" "lib/$n.scad" || { same=0; echo "differs: $n"; }
+done
+[ $same = 1 ] && pass scad-deterministic || fail scad-deterministic "regenerated files differ"
+
+# the demo files open and render cleanly
+for d in moebius_print pear_hollow; do
+    [ -f "scenes/$d.scad" ] || { fail "demo-$d" "scenes/$d.scad missing"; continue; }
+    grep -qE '^thickness = [0-9.]+; *// *\[[0-9.]+:[0-9.]+:[0-9.]+\]' "scenes/$d.scad" ||
+        fail "demo-$d-customizer" "no Customizer-annotated thickness"
+    openscad_ok "demo-$d" "scenes/$d.scad" "$TMP/$d.stl" && pass "demo-$d"
+done
