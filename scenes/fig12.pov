@@ -10,15 +10,17 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 #include "lib/torus_deformed.inc"
 #include "templates/toric.inc"
 
+// Both stand on the floor y = 0 (the paper's z is y here).
 #declare Gap = 2;
 #declare Shift = (Toric_torus_Max.x - Toric_torus_Min.x + Gap) / 2;
-#declare Left = object { Toric_torus translate -Shift * x };
-#declare Right = object { Toric_torus_deformed translate Shift * x };
-#declare Min = <min(Toric_torus_Min.x - Shift, Toric_torus_deformed_Min.x + Shift),
-                min(Toric_torus_Min.y, Toric_torus_deformed_Min.y),
+#declare Lift_L = -Toric_torus_Min.y;
+#declare Lift_R = -Toric_torus_deformed_Min.y;
+#declare Left = object { Toric_torus translate <-Shift, Lift_L, 0> };
+#declare Right = object { Toric_torus_deformed translate <Shift, Lift_R, 0> };
+#declare Min = <min(Toric_torus_Min.x - Shift, Toric_torus_deformed_Min.x + Shift), 0,
                 min(Toric_torus_Min.z, Toric_torus_deformed_Min.z)>;
 #declare Max = <max(Toric_torus_Max.x - Shift, Toric_torus_deformed_Max.x + Shift),
-                max(Toric_torus_Max.y, Toric_torus_deformed_Max.y),
+                max(Toric_torus_Max.y + Lift_L, Toric_torus_deformed_Max.y + Lift_R),
                 max(Toric_torus_Max.z, Toric_torus_deformed_Max.z)>;
 #declare Azimuth = -90;     // looking along the paper's y axis
 #declare Elevation = 32;
