@@ -63,7 +63,10 @@ T
 # really crosses itself (cross-cap double segment, horn sheets meet)
 # positions rounded to 1e-9, so "the same point" is not a matter of rounding
 near_dups() { awk '/^v / { printf "%.9f %.9f %.9f\n", $2 + 0, $3 + 0, $4 + 0 }' "$1" | sed 's/-0.000000000/0.000000000/g' | sort | uniq -d | wc -l; }
-for s in sphere torus pear moebius cone plane ring_cyclide; do
+for s in plane sphere cone moebius cubic_revolution ring_cyclide horn2_cyclide spindle_cyclide \
+         horn1_cyclide horn2_biangle horn1_part torus torus_deformed pear pear_inclined \
+         bezier_triangle bezier_quad hexagon_patch; do
+    [ -s "$TMP/$s.obj" ] || "$TG" mesh scenes/$s.toric -o "$TMP/$s.obj" >/dev/null 2>&1
     dup=$(near_dups "$TMP/$s.obj" 2>/dev/null)
     if [ -s "$TMP/$s.obj" ] && [ "$dup" = 0 ]; then pass "no_duplicate_vertex_$s"; else fail "no_duplicate_vertex_$s" "$dup duplicates"; fi
 done
@@ -72,7 +75,8 @@ done
 dup=$(near_dups "$TMP/cross_cap.obj")
 if [ "$dup" -gt 10 ]; then pass cross_cap_sheets_kept_apart; else fail cross_cap_sheets_kept_apart "$dup"; fi
 
-# singular points known from the geometry (MATH.md): mesh vertices flagged
+# singular points known from the geometry (MATH.md): cone apex, cusp, horn
+# points, and the cross-cap's two pinch points (0,0,0) and (0,0,1)
 while read -r s n; do
     got=$(info scenes/$s.toric | val singular_mesh_vertices)
     if [ "$got" = "$n" ]; then pass "singular_points_$s"; else fail "singular_points_$s" "got $got want $n"; fi
@@ -86,7 +90,7 @@ cone 1
 cubic_revolution 1
 horn2_biangle 2
 horn1_cyclide 1
-cross_cap 1
+cross_cap 2
 T
 
 # ---- Vol2 and singular vertices: the table of MATH.md section 2 ----
