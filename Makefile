@@ -59,7 +59,7 @@ deps:
 
 lib: $(LIB_SCAD) $(LIB_INC)
 
-test: deps build/toricgen build/asan/toricgen build/check_implicit build/decasteljau build/unit lib
+test: deps build/toricgen build/asan/toricgen build/check_implicit build/decasteljau build/unit build/scadcheck lib
 	@bash tests/run.sh
 
 clean:

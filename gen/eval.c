@@ -346,6 +346,9 @@ static void affine2(const tg_jet *j, const double p[3], const double pu[3], cons
     }
 }
 
+/* In an orthonormal tangent frame (p_u = a e1, p_v = b e1 + c e2) the shape
+ * operator is symmetric and its eigenvalues come without the sqrt(H^2 - K)
+ * cancellation that costs half the digits at umbilics (sphere, pear poles). */
 int tg_surface_curvatures(const tg_surface *s, const double q[2], double *k1,
                           double *k2)
 {
@@ -356,18 +359,23 @@ int tg_surface_curvatures(const tg_surface *s, const double q[2], double *k1,
         return 0;
     affine1(&j, p, pu, pv);
     affine2(&j, p, pu, pv, puu, puv, pvv);
-    double E = dot3(pu, pu), F = dot3(pu, pv), G = dot3(pv, pv);
+    double a = sqrt(dot3(pu, pu));
+    if (!(a > 0))
+        return 0;
+    double b = dot3(pv, pu) / a, c2 = dot3(pv, pv) - b * b;
+    if (!(c2 > 0))
+        return 0;
+    double c = sqrt(c2);
     /* Second fundamental form against -n: positive where the surface bends
      * away from n (the unit sphere with outward n has curvature +1). */
     double L = -dot3(puu, n), M = -dot3(puv, n), N = -dot3(pvv, n);
-    double det = E * G - F * F;
-    if (!(det > 0))
-        return 0;
-    double K = (L * N - M * M) / det, H = (E * N - 2 * F * M + G * L) / (2 * det);
-    double disc = sqrt(fmax(H * H - K, 0));
-    *k1 = H - disc;
-    *k2 = H + disc;
-    return 1;
+    double s11 = L / (a * a);
+    double s12 = (M - L * b / a) / (a * c);
+    double s22 = (N - 2 * M * b / a + L * b * b / (a * a)) / (c * c);
+    double mid = 0.5 * (s11 + s22), rad = hypot(0.5 * (s11 - s22), s12);
+    *k1 = mid - rad;
+    *k2 = mid + rad;
+    return isfinite(*k1) && isfinite(*k2);
 }
 
 static int vanishes(const tg_surface *s, const tg_form *f, double q0)

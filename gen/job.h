@@ -21,6 +21,7 @@ typedef struct {
     tg_topology topo;
     /* options shared by the writers */
     double scale;           /* --scale, default 1 */
+    int has_scale;          /* --scale was given (writers may pick a default) */
     double thickness;       /* --thickness, default 0 */
     int has_thickness;
     int res[2];             /* resolution the mesh was built with */

@@ -104,6 +104,7 @@ static int parse_args(int argc, char **argv, options *op, tg_job *job)
         } else if (!strcmp(a, "--scale")) {
             if (!val || parse_number(val, &job->scale) || !(job->scale > 0))
                 return bad_usage("--scale needs a number > 0", val);
+            job->has_scale = 1;
         } else if (!strcmp(a, "--template")) {
             job->template_name = val;
         } else if (!strcmp(a, "--templates")) {

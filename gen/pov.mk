@@ -63,6 +63,10 @@ gallery/index.png: build/contactsheet $(GALLERY_PNG)
 
 gallery: $(GALLERY_PNG) gallery/index.png
 
+# the generated scenes stay: make must not delete and rebuild them (and so
+# re-render every image) on each run
+.SECONDARY: $(patsubst %,build/gallery/%.pov,$(NAMES))
+
 build/contactsheet: gen/contactsheet.c | build
 	$(CC) $(WARN) $(CFLAGS) -o $@ $< $(PNG_LIBS) -lm
 build/imgcmp: tests/imgcmp.c | build

@@ -160,6 +160,18 @@ static tg_shell_kind kind_of(const tg_topology *t, int manifold)
     return t->orientable ? TG_SHELL_SLAB : TG_SHELL_ONESIDED;
 }
 
+/* Why kind_of says display; NULL when it does not. */
+static const char *why_display(const tg_topology *t, int manifold)
+{
+    if (!t->manifold_edges)
+        return "crosses itself along an edge shared by more than two faces";
+    if (!manifold)
+        return "touches itself at a point (two sheets meet at one vertex)";
+    if (t->closed && !t->orientable)
+        return "is closed and one-sided, so it crosses itself";
+    return NULL;
+}
+
 tg_shell_kind tg_shell_classify(const tg_mesh *m, const tg_topology *t)
 {
     half_edge *e = sorted_edges(m);
@@ -181,8 +193,10 @@ const char *tg_shell_kind_name(tg_shell_kind k)
 
 /* ---- offset directions and corner sides -------------------------------- */
 
-/* Reference normal of every vertex: the vertex normal, or where the vertex
- * is singular (zero vnormal) the mean of its corner normals, which points
+/* Reference normal of every vertex: the vertex normal, turned to the side
+ * where most of its corner normals are (its sign is arbitrary where the
+ * corners split evenly, on the Moebius core), or where the vertex is
+ * singular (zero vnormal) the mean of its corner normals, which points
  * along the axis of a cone point.  ref gets 3 per vertex. */
 static void reference_normals(const tg_mesh *m, double *ref)
 {
@@ -197,9 +211,11 @@ static void reference_normals(const tg_mesh *m, double *ref)
     for (uint32_t v = 0; v < m->nverts; v++) {
         double *r = &ref[3 * (size_t)v];
         const double *vn = &m->vnormal[3 * (size_t)v];
-        if (dot3(vn, vn) > 0.25)
-            memcpy(r, vn, 3 * sizeof *r);
-        else if (!normalize3(r))
+        if (dot3(vn, vn) > 0.25) {
+            double sign = dot3(vn, r) < 0 ? -1 : 1;
+            for (int i = 0; i < 3; i++)
+                r[i] = sign * vn[i];
+        } else if (!normalize3(r))
             r[0] = r[1] = r[2] = 0;     /* fixed below from a corner */
     }
     for (size_t c = 0; c < (size_t)m->nfaces * 3; c++) {
@@ -216,9 +232,9 @@ static int corner_side(const tg_mesh *m, const double *ref, size_t c)
     return dot3(n, &ref[3 * (size_t)m->tri[c]]) >= 0 ? 1 : -1;
 }
 
-/* Unit offset direction u of each vertex: the vertex normal where it has
- * one; at a singular vertex the mean of its corner normals, each taken on
- * its own side (for a cone apex: the axis). */
+/* Unit offset direction u of each vertex: the reference normal where the
+ * vertex has a normal; at a singular vertex the mean of its corner normals,
+ * each taken on its own side (for a cone apex: the axis). */
 static void offset_dirs(const tg_mesh *m, const double *ref, double *u)
 {
     memset(u, 0, (size_t)m->nverts * 3 * sizeof *u);
@@ -369,16 +385,19 @@ static int check_faces(const tg_mesh *m, tg_diag *d)
     return 0;
 }
 
-/* Corner sides: computed for one-sided and display shells; forced to +1 on
- * two-sided ones, whose faces are oriented consistently already. */
-static signed char *make_sides(const tg_mesh *m, const double *ref, int two_sided)
+/* Side of every corner; *minus counts the corners on the - side (none on
+ * a two-sided surface, where the reference follows the corners). */
+static signed char *make_sides(const tg_mesh *m, const double *ref, size_t *minus)
 {
     size_t n = (size_t)m->nfaces * 3;
     signed char *s = malloc(n);
+    *minus = 0;
     if (!s)
         return NULL;
-    for (size_t c = 0; c < n; c++)
-        s[c] = (signed char)(two_sided ? 1 : corner_side(m, ref, c));
+    for (size_t c = 0; c < n; c++) {
+        s[c] = (signed char)corner_side(m, ref, c);
+        *minus += s[c] < 0;
+    }
     return s;
 }
 
@@ -406,6 +425,7 @@ int tg_shell_build(const tg_mesh *m, const tg_topology *t, tg_shell *sh,
     double *ref = NULL, *u = NULL;
     signed char *sides = NULL;
     uint32_t *keys = NULL, nkeys = 0;
+    size_t minus = 0;
     int rc = -1, manifold, flip;
 
     memset(sh, 0, sizeof *sh);
@@ -420,6 +440,7 @@ int tg_shell_build(const tg_mesh *m, const tg_topology *t, tg_shell *sh,
     if (manifold < 0)
         goto oom;
     sh->kind = kind_of(t, manifold);
+    sh->why = why_display(t, manifold);
     sh->nverts = m->nverts;
     if ((sh->kind == TG_SHELL_SLAB || sh->kind == TG_SHELL_HOLLOW) && !t->oriented) {
         tg_diag_plain(d, "shell: the mesh of a two-sided surface is not "
@@ -430,7 +451,15 @@ int tg_shell_build(const tg_mesh *m, const tg_topology *t, tg_shell *sh,
     flip = sh->kind == TG_SHELL_HOLLOW && t->volume < 0;
     reference_normals(m, ref);
     offset_dirs(m, ref, u);
-    sides = make_sides(m, ref, sh->kind == TG_SHELL_SLAB || sh->kind == TG_SHELL_HOLLOW);
+    sides = make_sides(m, ref, &minus);
+    if (minus && (sh->kind == TG_SHELL_SLAB || sh->kind == TG_SHELL_HOLLOW)) {
+        /* corner normals all around a point (the cusp of the cubic of
+         * revolution): no single offset direction there */
+        sh->kind = TG_SHELL_DISPLAY;
+        sh->why = "has a singular point (cusp or horn) whose normals point every "
+                  "way: no offset is defined there";
+        flip = 0;
+    }
     keys = wall_keys(m, e, &nkeys);
     sh->dir = malloc((size_t)sh->nverts * 6 * sizeof *sh->dir);
     sh->tri = malloc(((size_t)m->nfaces * 2 + (size_t)nkeys * 2) * 3 * sizeof *sh->tri);
@@ -530,52 +559,6 @@ double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m)
     return lim;
 }
 
-/* Principal curvatures k1 <= k2 at q and the unit normal n = p_u x p_v /
- * |..|, k > 0 where the surface bends away from n (as in
- * tg_surface_curvatures).  Computed in an orthonormal tangent frame, so the
- * eigenvalues of the symmetric shape operator come without the sqrt(H^2-K)
- * cancellation that costs half the digits at umbilics (sphere, pear poles).
- * Returns 0 where the normal does not exist or the point is at infinity. */
-static int principal(const tg_surface *s, const double q[2], double n[3],
-                     double *k1, double *k2)
-{
-    tg_jet j;
-    double p[3], pu[3], pv[3], puu[3], puv[3], pvv[3], w;
-    tg_surface_jet(s, q, &j);
-    w = j.X[0];
-    if (!(fabs(w) > 1e-14 * (fabs(j.X[1]) + fabs(j.X[2]) + fabs(j.X[3]))))
-        return 0;
-    /* affine point from x = w p: p_u = (x_u - p w_u) / w and so on */
-    for (int i = 0; i < 3; i++) {
-        p[i] = j.X[i + 1] / w;
-        pu[i] = (j.Xu[i + 1] - p[i] * j.Xu[0]) / w;
-        pv[i] = (j.Xv[i + 1] - p[i] * j.Xv[0]) / w;
-    }
-    for (int i = 0; i < 3; i++) {
-        puu[i] = (j.Xuu[i + 1] - 2 * pu[i] * j.Xu[0] - p[i] * j.Xuu[0]) / w;
-        puv[i] = (j.Xuv[i + 1] - pu[i] * j.Xv[0] - pv[i] * j.Xu[0] - p[i] * j.Xuv[0]) / w;
-        pvv[i] = (j.Xvv[i + 1] - 2 * pv[i] * j.Xv[0] - p[i] * j.Xvv[0]) / w;
-    }
-    cross3(pu, pv, n);
-    double a = sqrt(dot3(pu, pu));
-    if (!normalize3(n) || !(a > 0))
-        return 0;
-    /* p_u = a e1, p_v = b e1 + c e2 */
-    double b = dot3(pv, pu) / a, c2 = dot3(pv, pv) - b * b;
-    if (!(c2 > 0))
-        return 0;
-    double c = sqrt(c2);
-    double L = -dot3(puu, n), M = -dot3(puv, n), N = -dot3(pvv, n);
-    /* shape operator in the frame: J^-T [L M; M N] J^-1, J = [a b; 0 c] */
-    double s11 = L / (a * a);
-    double s12 = (M - L * b / a) / (a * c);
-    double s22 = (N - 2 * M * b / a + L * b * b / (a * a)) / (c * c);
-    double mid = 0.5 * (s11 + s22), rad = hypot(0.5 * (s11 - s22), s12);
-    *k1 = mid - rad;
-    *k2 = mid + rad;
-    return isfinite(*k1) && isfinite(*k2);
-}
-
 /* The quantity whose maximum limits the thickness at domain point q: the
  * largest |k| for sheets on both sides, the largest k against the outward
  * normal for a hollow shell.  sign orients the surface normal; 0 when the
@@ -583,8 +566,8 @@ static int principal(const tg_surface *s, const double q[2], double n[3],
 static int bend(const tg_surface *s, const double q[2], double sign,
                 int hollow, double *out)
 {
-    double k1, k2, n[3];
-    if (!principal(s, q, n, &k1, &k2))
+    double k1, k2;
+    if (!tg_surface_curvatures(s, q, &k1, &k2))
         return 0;
     if (hollow) {
         k1 *= sign;
@@ -683,7 +666,8 @@ static double max_bend(const tg_surface *s, const tg_mesh *m, const int res[2],
         double n[3], k1, k2;
         seed x;
         const double *q = &m->vparam[2 * (size_t)v];
-        if ((m->vflags[v] & TG_VERT_SINGULAR) || !principal(s, q, n, &k1, &k2))
+        if ((m->vflags[v] & TG_VERT_SINGULAR) || !tg_surface_curvatures(s, q, &k1, &k2) ||
+            !tg_surface_normal(s, q, n))
             continue;
         x.v = v;
         x.sign = dot3(n, &u[3 * (size_t)v]) >= 0 ? 1 : -1;
@@ -733,6 +717,7 @@ int tg_thickness_limits(const tg_job *job, tg_thickness *th)
     if (!m || tg_shell_build(m, &job->topo, &sh, &d) != 0)
         return -1;
     th->kind = sh.kind;
+    th->why = sh.why;
     for (uint32_t v = 0; v < m->nverts; v++)
         if (m->vflags[v] & TG_VERT_SINGULAR)
             th->mesh_dependent = 1;

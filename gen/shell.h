@@ -13,7 +13,9 @@
  *   closed orientable surface: outer sheet on the surface, inner sheet
  *     offset inward by thickness; thickness 0 is the solid itself;
  *   self-crossing or self-touching surface (closed one-sided, non-manifold
- *     vertex or edge): built like an open one, for display only. */
+ *     vertex or edge), or one with a cusp (corner normals all around a
+ *     point, so no offset direction there): built like an open one, for
+ *     display only. */
 #ifndef TG_SHELL_H
 #define TG_SHELL_H
 
@@ -41,6 +43,8 @@ typedef struct {
                                For HOLLOW these are the solid at thickness 0
                                and use points < nverts only */
     uint32_t nsheet;        /* faces of both sheets; walls follow */
+    const char *why;        /* DISPLAY: why no solid, e.g. "crosses itself";
+                               NULL otherwise */
 } tg_shell;
 
 /* Builds the shell of mesh m, whose topology t was computed by
@@ -78,6 +82,7 @@ typedef struct {
      * a little before the exact limit. */
     double flip;
     double limit;           /* the smaller of the two: what is safe */
+    const char *why;        /* DISPLAY: why no solid (tg_shell.why) */
     int mesh_dependent;     /* singular vertices: curvature is mesh-sampled */
 } tg_thickness;
 
@@ -92,7 +97,8 @@ double tg_max_thickness(const tg_job *job, tg_shell_kind *kind,
 /* "slab", "one-sided", "hollow" or "display". */
 const char *tg_shell_kind_name(tg_shell_kind k);
 
-/* Kind alone, from topology and the mesh's vertex fans; cheap. */
+/* Kind from topology and the mesh's vertex fans alone (cheap; does not see
+ * cusps, which tg_shell_build finds from the corner normals). */
 tg_shell_kind tg_shell_classify(const tg_mesh *m, const tg_topology *t);
 
 #endif

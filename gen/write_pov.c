@@ -87,6 +87,12 @@ static void put_header(tg_out *o, const tg_job *job, const char *id)
                   m->nverts, m->nfaces, t->euler,
                   t->closed ? "closed" : "with boundary",
                   t->orientable ? "orientable" : "non-orientable");
+    tg_out_printf(o, "// Resolution %d x %d", job->res[0], job->res[1]);
+    if (job->scale != 1) {
+        tg_out_str(o, ", scale ");
+        tg_out_double(o, job->scale);
+    }
+    tg_out_str(o, ".\n");
     tg_out_printf(o, "#declare %s_Min = ", id);
     put_vec(o, t->bbox[0] * job->scale, t->bbox[2] * job->scale,
             t->bbox[1] * job->scale);

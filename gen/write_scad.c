@@ -33,12 +33,12 @@ static double nice_below(double x)
     return p;
 }
 
-/* Default scale: --scale when given (not 1), else a round factor that makes
- * the largest extent about 60 units (mm). */
+/* Default scale: --scale when given, else a round factor that makes the
+ * largest extent about 60 units (mm). */
 static double default_scale(const tg_job *job)
 {
     double ext = 0;
-    if (job->scale != 1 && job->scale > 0)
+    if (job->has_scale)
         return job->scale;
     for (int k = 0; k < 3; k++)
         if (job->topo.bbox[3 + k] - job->topo.bbox[k] > ext)
@@ -150,11 +150,10 @@ static const char *kind_text(tg_shell_kind k)
                "// hollow shell: the surface outside and an inner wall offset inward by\n"
                "// thickness (two shells).  Needs 0 <= thickness < toric_@_max_thickness(scale).\n";
     case TG_SHELL_DISPLAY:
-        return "// NOT PRINTABLE AS A SOLID: this surface crosses or touches itself, so no\n"
-               "// polyhedron of it bounds a solid (a full render will fail).  For display only:\n"
-               "// thickness = 0 is the bare surface, thickness > 0 two offset sheets at\n"
-               "// +-thickness/2 (they cross where the surface does); limit\n"
-               "// toric_@_max_thickness(scale).\n";
+        return "// NOT PRINTABLE AS A SOLID: no polyhedron of this surface bounds a solid (a\n"
+               "// full render or a slicer will fail on it).  For display only: thickness = 0\n"
+               "// is the bare surface, thickness > 0 two offset sheets at +-thickness/2 (they\n"
+               "// cross where the surface does); limit toric_@_max_thickness(scale).\n";
     }
     return "";
 }
@@ -188,6 +187,11 @@ static void put_header(tg_out *o, const tg_job *job, const char *id,
     tg_out_str(o, "// scale multiplies the paper's coordinates; thickness is in the scaled units\n"
                   "// (mm).  Faces are clockwise seen from outside.\n");
     put_with_id(o, kind_text(sh->kind), id);
+    if (sh->why) {
+        tg_out_str(o, "// Why: the surface ");
+        tg_out_str(o, sh->why);
+        tg_out_str(o, ".\n");  /* one line: the reasons are short */
+    }
     tg_out_str(o, "// Safe thickness: no offset may reach the smallest principal radius of\n"
                   "// curvature on the side it goes to; at scale 1 the limit is ");
     tg_out_double(o, th->curvature);
@@ -225,6 +229,9 @@ static void put_assert(tg_out *o, const char *id, int lo_ok)
                   id, lo_ok ? "0 <= thickness < " : "0 < thickness < ", id);
 }
 
+/* The limit constant and function, the module and the vnf function: the
+ * points are computed by vector arithmetic on whole lists (one C++ loop in
+ * OpenSCAD each), which is what keeps the module as fast as a literal. */
 static void put_code(tg_out *o, const char *id, const tg_shell *sh, double lim,
                      double s, double t)
 {
@@ -241,7 +248,8 @@ static void put_code(tg_out *o, const char *id, const tg_shell *sh, double lim,
     tg_out_double(o, t);
     tg_out_printf(o, ") {\n    vnf = toric_%s_vnf(scale, thickness);\n", id);
     if (sh->kind == TG_SHELL_DISPLAY)
-        tg_out_printf(o, "    echo(\"toric_%s: crosses itself; for display only, not printable as a solid\");\n", id);
+        tg_out_printf(o, "    echo(\"toric_%s: for display only, not printable as a solid: the surface %s\");\n",
+                      id, sh->why ? sh->why : "crosses itself");
     tg_out_str(o, "    polyhedron(points = vnf[0], faces = vnf[1], convexity = 10);\n}\n");
 
     tg_out_printf(o, "\nfunction toric_%s_vnf(scale = ", id);
@@ -285,6 +293,8 @@ static void put_normals(tg_out *o, const char *id, const tg_shell *sh)
     tg_out_str(o, "];\n");
 }
 
+/* A --thickness given to `toricgen scad` becomes the module's default, so
+ * it must be safe (lim: the limit at the module's scale). */
 static int check_range(const tg_job *job, tg_shell_kind kind, double lim, tg_diag *d)
 {
     double t = job->thickness;

@@ -7,6 +7,7 @@
  * Facets run counter-clockwise seen from outside, facet normals are
  * recomputed from the written (float) corners. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "job.h"
@@ -27,15 +28,16 @@ static void put_f32(unsigned char *b, float f)
     put_u32(b, x);
 }
 
-/* One 50-byte facet from three corners. */
-static void put_facet(tg_out *o, const double p[3][3])
+/* One 50-byte facet from three corners (p[3 * k + i]: coordinate i of
+ * corner k). */
+static void put_facet(tg_out *o, const double *p)
 {
     unsigned char b[50];
     float c[3][3];
     double e1[3], e2[3], n[3], l;
     for (int k = 0; k < 3; k++)
         for (int i = 0; i < 3; i++)
-            c[k][i] = (float)p[k][i];
+            c[k][i] = (float)p[3 * k + i];
     for (int i = 0; i < 3; i++) {
         e1[i] = (double)c[1][i] - (double)c[0][i];
         e2[i] = (double)c[2][i] - (double)c[0][i];
@@ -69,12 +71,13 @@ static void put_header(tg_out *o, const tg_job *job, uint32_t nfacets,
 static int write_surface(tg_out *o, const tg_job *job)
 {
     const tg_mesh *m = job->mesh;
-    put_header(o, job, m->nfaces, job->topo.closed ? "closed surface" : "open surface (not a solid)");
+    put_header(o, job, m->nfaces,
+               job->topo.closed ? "closed surface" : "open surface (not a solid)");
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        double p[3][3];
-        for (int k = 0; k < 3; k++)
-            for (int i = 0; i < 3; i++)
-                p[k][i] = job->scale * m->pos[3 * (size_t)m->tri[3 * (size_t)f + (size_t)k] + (size_t)i];
+        double p[9];
+        for (size_t k = 0; k < 3; k++)
+            for (size_t i = 0; i < 3; i++)
+                p[3 * k + i] = job->scale * m->pos[3 * (size_t)m->tri[3 * (size_t)f + k] + i];
         put_facet(o, p);
     }
     return o->failed ? -1 : 0;
@@ -82,17 +85,18 @@ static int write_surface(tg_out *o, const tg_job *job)
 
 /* Rejects a thickness outside the safe range, with the range in the
  * message. */
-static int check_thickness(const tg_job *job, tg_shell_kind kind, tg_diag *d)
+static int check_thickness(const tg_job *job, const tg_shell *sh, tg_diag *d)
 {
+    tg_shell_kind kind = sh->kind;
     double h = job->thickness, lim = job->scale * tg_max_thickness(job, NULL, NULL);
     char a[32], b[32], c[32];
     tg_fmt_double(a, h);
     tg_fmt_double(b, lim);
     tg_fmt_double(c, job->scale);
     if (kind == TG_SHELL_DISPLAY) {
-        tg_diag_plain(d, "%s crosses or touches itself: no solid can be printed "
-                         "from it (write it without --thickness for display)",
-                      job->surf.name);
+        tg_diag_plain(d, "%s: no solid can be printed from this surface: it %s "
+                         "(write it without --thickness for display)",
+                      job->surf.name, sh->why ? sh->why : "crosses itself");
         return -1;
     }
     if (!isfinite(h) || h < 0 || (h == 0 && kind != TG_SHELL_HOLLOW) || !(h < lim)) {
@@ -113,7 +117,7 @@ static int write_solid(tg_out *o, const tg_job *job, tg_diag *d)
     uint32_t nf;
     if (tg_shell_build(m, &job->topo, &sh, d) != 0)
         return -1;
-    if (check_thickness(job, sh.kind, d) != 0) {
+    if (check_thickness(job, &sh, d) != 0) {
         tg_shell_free(&sh);
         return -1;
     }
@@ -123,10 +127,10 @@ static int write_solid(tg_out *o, const tg_job *job, tg_diag *d)
                            : sh.kind == TG_SHELL_HOLLOW ? "hollow shell"
                            : "thickened solid");
     for (uint32_t f = 0; f < nf; f++) {
-        double p[3][3];
-        for (int k = 0; k < 3; k++)
-            tg_shell_point(&sh, m, sh.tri[3 * (size_t)f + (size_t)k], job->scale,
-                           job->thickness, p[k]);
+        double p[9];
+        for (size_t k = 0; k < 3; k++)
+            tg_shell_point(&sh, m, sh.tri[3 * (size_t)f + k], job->scale,
+                           job->thickness, &p[3 * k]);
         put_facet(o, p);
     }
     tg_shell_free(&sh);

@@ -131,7 +131,7 @@
     #local B0 = <min(B0.x, Pts[I].x), min(B0.y, Pts[I].y), min(B0.z, Pts[I].z)>;
     #local B1 = <max(B1.x, Pts[I].x), max(B1.y, Pts[I].y), max(B1.z, Pts[I].z)>;
   #end
-  #if (Grow_Max) B1 #else B0 #end
+  (B0 + (Grow_Max ? 1 : 0) * (B1 - B0))
 #end
 
 #end // Toric_Inc_Temp

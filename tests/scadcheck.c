@@ -9,6 +9,9 @@
  *                                   flip limit, self-intersections
  *   scadcheck literal SPEC S H      the same solid as a bare OpenSCAD
  *                                   polyhedron literal (benchmark baseline)
+ *   scadcheck selftest              shells of hand-made meshes (octahedron
+ *                                   both ways round, a triangle, a twisted
+ *                                   band, a pinch): kinds, gluing, volumes
  *
  * Options after the arguments: --res N0xN1.  Output is key: value lines.
  * Links the generator's sources (not main.c). */
@@ -307,6 +310,31 @@ static int seg_hits_tri(const double *p, const double *q, const double *a,
     return t > eps && t < 1 - eps;
 }
 
+/* Whether triangle b has vertices strictly on both sides of a's plane
+ * (beyond a margin of 1e-7 of a's size): nearly coplanar neighbours only
+ * touch, and segment tests are unreliable for them. */
+static int straddles(const double *P, const uint32_t *a, const uint32_t *b)
+{
+    double e1[3], e2[3], n[3], lo = 0, hi = 0;
+    for (int i = 0; i < 3; i++) {
+        e1[i] = P[3 * a[1] + (uint32_t)i] - P[3 * a[0] + (uint32_t)i];
+        e2[i] = P[3 * a[2] + (uint32_t)i] - P[3 * a[0] + (uint32_t)i];
+    }
+    cross3(e1, e2, n);
+    double len = sqrt(dot3(n, n)), size = sqrt(fmax(dot3(e1, e1), dot3(e2, e2)));
+    if (!(len > 0))
+        return 0;
+    for (int k = 0; k < 3; k++) {
+        double d[3];
+        for (int i = 0; i < 3; i++)
+            d[i] = P[3 * b[k] + (uint32_t)i] - P[3 * a[0] + (uint32_t)i];
+        double s = dot3(n, d) / len;
+        lo = fmin(lo, s);
+        hi = fmax(hi, s);
+    }
+    return lo < -1e-7 * size && hi > 1e-7 * size;
+}
+
 /* Two triangles sharing no vertex intersect iff an edge of one crosses the
  * other (up to degenerate touching). */
 static int tris_cross(const tg_mesh *r, uint32_t f, uint32_t g)
@@ -317,6 +345,8 @@ static int tris_cross(const tg_mesh *r, uint32_t f, uint32_t g)
             if (a[i] == b[j])
                 return 0;
     const double *P = r->pos;
+    if (!straddles(P, a, b) || !straddles(P, b, a))
+        return 0;
     for (int k = 0; k < 3; k++) {
         if (seg_hits_tri(P + 3 * a[k], P + 3 * a[(k + 1) % 3], P + 3 * b[0], P + 3 * b[1], P + 3 * b[2]))
             return 1;
@@ -324,6 +354,19 @@ static int tris_cross(const tg_mesh *r, uint32_t f, uint32_t g)
             return 1;
     }
     return 0;
+}
+
+static void print_pair(const tg_mesh *r, uint32_t f, uint32_t g)
+{
+    uint32_t fs[2] = {f, g};
+    for (int i = 0; i < 2; i++) {
+        fprintf(stderr, "face %u:", fs[i]);
+        for (int k = 0; k < 3; k++) {
+            const double *p = &r->pos[3 * r->tri[3 * fs[i] + (uint32_t)k]];
+            fprintf(stderr, " %u(%.6g %.6g %.6g)", r->tri[3 * fs[i] + (uint32_t)k], p[0], p[1], p[2]);
+        }
+        fprintf(stderr, "\n");
+    }
 }
 
 typedef struct {
@@ -412,6 +455,8 @@ static long self_intersections(const tg_mesh *r)
                     if (!pairs)
                         die("out of memory");
                     pairs[pn++] = (uint64_t)cf[a].face << 32 | cf[b].face;
+                    if (getenv("SCADCHECK_DEBUG"))
+                        print_pair(r, cf[a].face, cf[b].face);
                 }
         i = j;
     }
@@ -426,6 +471,199 @@ static long self_intersections(const tg_mesh *r)
     free(pairs);
     free(cf);
     return hits;
+}
+
+/* ---- self test on hand-made meshes -------------------------------------- */
+
+/* A mesh of nv vertices and nf faces, one attribute per corner, zeroed. */
+static tg_mesh *blank_mesh(uint32_t nv, uint32_t nf)
+{
+    tg_mesh *m = calloc(1, sizeof *m);
+    if (!m)
+        die("out of memory");
+    m->nverts = nv;
+    m->nfaces = nf;
+    m->nattrs = 3 * nf;
+    m->pos = calloc(3 * (size_t)nv, sizeof *m->pos);
+    m->vnormal = calloc(3 * (size_t)nv, sizeof *m->vnormal);
+    m->vparam = calloc(2 * (size_t)nv, sizeof *m->vparam);
+    m->vflags = calloc(nv, 1);
+    m->uv = calloc(2 * (size_t)m->nattrs, sizeof *m->uv);
+    m->normal = calloc(3 * (size_t)m->nattrs, sizeof *m->normal);
+    m->tri = calloc(3 * (size_t)nf, sizeof *m->tri);
+    m->tri_attr = calloc(3 * (size_t)nf, sizeof *m->tri_attr);
+    if (!m->pos || !m->vnormal || !m->vparam || !m->vflags || !m->uv || !m->normal ||
+        !m->tri || !m->tri_attr)
+        die("out of memory");
+    for (uint32_t c = 0; c < 3 * nf; c++)
+        m->tri_attr[c] = c;
+    return m;
+}
+
+/* Vertex normals: the mean of the face normals around each vertex, taken
+ * on the side of the first face met (the sign a builder picks arbitrarily);
+ * corner normals: +-vnormal, the sign of their own face, as the builder
+ * gives them on the Moebius core. */
+static void face_normals(tg_mesh *m)
+{
+    double *fn = malloc(3 * (size_t)m->nfaces * sizeof *fn);
+    if (!fn)
+        die("out of memory");
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        const double *a = &m->pos[3 * m->tri[3 * f]], *b = &m->pos[3 * m->tri[3 * f + 1]],
+                     *c = &m->pos[3 * m->tri[3 * f + 2]];
+        double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        double *n = &fn[3 * (size_t)f];
+        cross3(e1, e2, n);
+        double l = sqrt(dot3(n, n));
+        for (int i = 0; i < 3; i++)
+            n[i] /= l;
+    }
+    double *first = calloc(3 * (size_t)m->nverts, sizeof *first);
+    if (!first)
+        die("out of memory");
+    for (uint32_t c = 0; c < 3 * m->nfaces; c++) {
+        const double *n = &fn[3 * (size_t)(c / 3)];
+        double *f0 = &first[3 * (size_t)m->tri[c]], *vn = &m->vnormal[3 * (size_t)m->tri[c]];
+        if (dot3(f0, f0) == 0)
+            memcpy(f0, n, 3 * sizeof *f0);
+        double s = dot3(n, f0) >= 0 ? 1 : -1;
+        for (int i = 0; i < 3; i++)
+            vn[i] += s * n[i];
+    }
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        double *vn = &m->vnormal[3 * (size_t)v], l = sqrt(dot3(vn, vn));
+        for (int i = 0; i < 3; i++)
+            vn[i] /= l;
+    }
+    for (uint32_t c = 0; c < 3 * m->nfaces; c++) {
+        const double *n = &fn[3 * (size_t)(c / 3)], *vn = &m->vnormal[3 * (size_t)m->tri[c]];
+        double s = dot3(n, vn) >= 0 ? 1 : -1, *an = &m->normal[3 * (size_t)c];
+        for (int i = 0; i < 3; i++)
+            an[i] = s * vn[i];
+    }
+    free(fn);
+    free(first);
+}
+
+/* Builds the shell of m at thickness h and checks kind, closedness,
+ * orientation, euler, parts and (if want > 0) the volume within tol. */
+static int expect(const char *name, tg_mesh *m, double h, tg_shell_kind kind,
+                  long euler, int parts, double want, double tol)
+{
+    tg_topology t, st;
+    tg_shell sh;
+    tg_diag d;
+    memset(&d, 0, sizeof d);
+    if (tg_mesh_topology(m, &t) || tg_shell_build(m, &t, &sh, &d)) {
+        printf("FAIL selftest-%s: %s\n", name, d.msg);
+        return 1;
+    }
+    tg_mesh r = solid_mesh(&sh, m, 1, h);
+    if (tg_mesh_topology(&r, &st))
+        die("out of memory");
+    printf("# selftest-%s:", name);
+    int nc = components(&r);
+    int ok = sh.kind == kind && tg_shell_classify(m, &t) == kind && st.closed && st.oriented &&
+             st.manifold_edges && st.euler == euler && nc == parts &&
+             (want <= 0 || fabs(st.volume / want - 1) <= tol);
+    printf("%s selftest-%s: kind %s, closed %d, oriented %d, euler %ld, parts %d, volume %.9g (want %.9g)\n",
+           ok ? "ok" : "FAIL", name, tg_shell_kind_name(sh.kind), st.closed, st.oriented, st.euler, nc,
+           st.volume, want);
+    free(r.pos);
+    free(r.tri);
+    tg_shell_free(&sh);
+    return !ok;
+}
+
+static tg_mesh *octahedron(int reversed)
+{
+    static const double v[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const uint32_t f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                     {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    tg_mesh *m = blank_mesh(6, 8);
+    memcpy(m->pos, v, sizeof v);
+    for (uint32_t i = 0; i < 8; i++)
+        for (uint32_t k = 0; k < 3; k++)
+            m->tri[3 * i + k] = f[i][reversed ? 2 - k : k];
+    /* exact vertex normals as corner attributes, like the builder's */
+    for (uint32_t c = 0; c < 24; c++)
+        for (int i = 0; i < 3; i++)
+            m->normal[3 * c + (uint32_t)i] = (reversed ? -1 : 1) * v[m->tri[c]][i];
+    for (uint32_t i = 0; i < 6; i++)
+        for (int k = 0; k < 3; k++)
+            m->vnormal[3 * i + (uint32_t)k] = (reversed ? -1 : 1) * v[i][k];
+    return m;
+}
+
+/* A band of n quads with a half twist: column n is column 0 with its two
+ * rows swapped, so the last column's faces meet the first ones with the
+ * opposite normal: a one-sided surface whose only sign change is there. */
+static tg_mesh *moebius_band(uint32_t n)
+{
+    tg_mesh *m = blank_mesh(2 * n, 2 * n);
+    const double w = 0.4;
+    for (uint32_t i = 0; i < n; i++) {
+        double phi = 2 * 3.14159265358979323846 * i / n;
+        double d[3] = {cos(phi / 2) * cos(phi), cos(phi / 2) * sin(phi), sin(phi / 2)};
+        for (uint32_t s = 0; s < 2; s++)
+            for (int k = 0; k < 3; k++)
+                m->pos[3 * (2 * i + s) + (uint32_t)k] =
+                    (k == 0 ? cos(phi) : k == 1 ? sin(phi) : 0) + (s - 0.5) * w * d[k];
+    }
+    for (uint32_t i = 0; i < n; i++) {
+        uint32_t a0 = 2 * i, a1 = 2 * i + 1, b0 = 2 * (i + 1), b1 = 2 * (i + 1) + 1;
+        if (i + 1 == n)
+            b0 = 1, b1 = 0;     /* the half twist */
+        uint32_t *t = &m->tri[6 * i];
+        t[0] = a0, t[1] = b0, t[2] = b1;
+        t[3] = a0, t[4] = b1, t[5] = a1;
+    }
+    face_normals(m);
+    return m;
+}
+
+static int selftest(void)
+{
+    int bad = 0;
+    double h = 0.2, inner = (1 - h) * (1 - h) * (1 - h);
+    tg_mesh *m = octahedron(0);
+    bad += expect("octahedron-solid", m, 0, TG_SHELL_HOLLOW, 2, 1, 4.0 / 3, 1e-12);
+    bad += expect("octahedron-hollow", m, h, TG_SHELL_HOLLOW, 4, 2, 4.0 / 3 * (1 - inner), 1e-12);
+    tg_mesh_free(m);
+    m = octahedron(1);  /* inward normals: the shell turns it outside out */
+    bad += expect("octahedron-inward", m, h, TG_SHELL_HOLLOW, 4, 2, 4.0 / 3 * (1 - inner), 1e-12);
+    tg_mesh_free(m);
+
+    m = blank_mesh(3, 1);
+    m->pos[3] = 1, m->pos[7] = 1;
+    m->tri[1] = 1, m->tri[2] = 2;
+    face_normals(m);
+    bad += expect("triangle-slab", m, 0.1, TG_SHELL_SLAB, 2, 1, 0.05, 1e-12);
+    tg_mesh_free(m);
+
+    m = moebius_band(24);
+    tg_topology t;
+    if (tg_mesh_topology(m, &t) || t.orientable || t.euler != 0)
+        bad++, printf("FAIL selftest-band: the hand-made band is not a Moebius band\n");
+    bad += expect("moebius-band", m, 0.02, TG_SHELL_ONESIDED, 0, 1, 0.02 * t.area, 0.02);
+    tg_mesh_free(m);
+
+    /* two tetrahedra sharing one vertex: a pinch, not a solid */
+    m = blank_mesh(7, 8);
+    static const double tv[7][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+                                    {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+    static const uint32_t tf[8][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
+                                      {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
+    memcpy(m->pos, tv, sizeof tv);
+    memcpy(m->tri, tf, sizeof tf);
+    face_normals(m);
+    if (tg_mesh_topology(m, &t) || tg_shell_classify(m, &t) != TG_SHELL_DISPLAY)
+        bad++, printf("FAIL selftest-pinch: two tetrahedra on one vertex are not 'display'\n");
+    else
+        printf("ok selftest-pinch\n");
+    tg_mesh_free(m);
+    return bad;
 }
 
 static void shell(const char *spec, double s, double h, const int res[2], int literal)
@@ -481,12 +719,14 @@ int main(int argc, char **argv)
             if (nargs == argc)
                 nargs = i;
         }
-    if (nargs >= 3 && !strcmp(argv[1], "quad")) {
+    if (nargs >= 2 && !strcmp(argv[1], "selftest")) {
+        return selftest() ? 1 : 0;
+    } else if (nargs >= 3 && !strcmp(argv[1], "quad")) {
         quad(argv[2]);
     } else if (nargs >= 5 && (!strcmp(argv[1], "shell") || !strcmp(argv[1], "literal"))) {
         shell(argv[2], atof(argv[3]), atof(argv[4]), res, !strcmp(argv[1], "literal"));
     } else {
-        fputs("usage: scadcheck quad SPEC | shell SPEC S H | literal SPEC S H [--res N0xN1]\n", stderr);
+        fputs("usage: scadcheck selftest | quad SPEC | shell SPEC S H | literal SPEC S H [--res N0xN1]\n", stderr);
         return 2;
     }
     return 0;
