@@ -417,6 +417,32 @@ static int patch_missing_normals(mbuild *b)
     return 0;
 }
 
+/* Drops attributes no corner uses (those replaced by patch_missing_normals),
+ * keeping the order of the others, so writers list only real normals. */
+static int compact_attrs(tg_mesh *m)
+{
+    uint32_t *map = malloc((m->nattrs ? m->nattrs : 1) * sizeof *map), k = 0;
+    if (!map)
+        return -1;
+    for (uint32_t a = 0; a < m->nattrs; a++)
+        map[a] = UINT32_MAX;
+    for (uint32_t c = 0; c < 3 * m->nfaces; c++)
+        map[m->tri_attr[c]] = 0;
+    for (uint32_t a = 0; a < m->nattrs; a++) {
+        if (map[a] == UINT32_MAX)
+            continue;
+        map[a] = k;
+        memmove(m->uv + 2 * k, m->uv + 2 * a, 2 * sizeof(double));
+        memmove(m->normal + 3 * k, m->normal + 3 * a, 3 * sizeof(double));
+        k++;
+    }
+    for (uint32_t c = 0; c < 3 * m->nfaces; c++)
+        m->tri_attr[c] = map[m->tri_attr[c]];
+    m->nattrs = k;
+    free(map);
+    return 0;
+}
+
 /* Signed volume of a closed mesh: positive when faces wind outward. */
 static double signed_volume(const tg_mesh *m)
 {
@@ -475,6 +501,8 @@ tg_mesh *tg_mesh_build(const tg_surface *s, int n0, int n1, tg_diag *d)
     int rc = s->standard ? mesh_polygon(&b, n0) : mesh_grid(&b, n0, n1);
     if (!rc)
         rc = patch_missing_normals(&b);
+    if (!rc)
+        rc = compact_attrs(b.m);
     if (rc) {
         if (!d->set)
             tg_diag_plain(d, "out of memory");

@@ -138,6 +138,9 @@ if [ -x build/asan/toricgen ]; then
     check pov_asan sh -c "build/asan/toricgen pov scenes/cross_cap.toric -o $TMP/cc3.inc && cmp $TMP/cc1.inc $TMP/cc3.inc"
     check scene_asan sh -c "build/asan/toricgen scene scenes/bezier_quad.toric -o $TMP/bq_asan.pov && $TG scene scenes/bezier_quad.toric -o $TMP/bq.pov && cmp $TMP/bq.pov $TMP/bq_asan.pov"
 fi
+# --scale multiplies positions, not normals or uv; the box follows
+"$TG" pov scenes/sphere.toric --scale 2.5 -o "$TMP/sphere25.inc" >/dev/null 2>&1
+check pov_scale grep -qx '#declare Toric_sphere_Max = <2.5, 2.5, 2.5>;' "$TMP/sphere25.inc"
 check inside_vector_closed grep -q '^  inside_vector' "$TMP/sphere.inc"
 check no_inside_vector_open sh -c "! grep -q inside_vector lib/moebius.inc"
 check pov_no_texture sh -c "! grep -vE '^ *//' lib/torus.inc | grep -qE 'texture|pigment|finish'"
