@@ -184,42 +184,51 @@ static int parse_options(int argc, char **argv, options *opt)
     return i;
 }
 
+/* Loads, compares, reports.  Returns the exit status; a and b are freed by
+ * the caller. */
+static int run(const char *pa, const char *pb, options *opt, image *a, image *b)
+{
+    if (load(pa, a) || load(pb, b))
+        return 2;
+    if (a->w != b->w || a->h != b->h) {
+        fprintf(stderr, "imgcmp: sizes differ: %ux%u and %ux%u\n", a->w, a->h,
+                b->w, b->h);
+        return 2;
+    }
+    if (!opt->have_bg)
+        for (int c = 0; c < 3; c++)
+            opt->bg[c] = a->rgb[c];
+    image diff = {a->w, a->h, NULL};
+    if (opt->diff_path && !(diff.rgb = malloc((size_t)a->w * a->h * 3))) {
+        fprintf(stderr, "imgcmp: out of memory\n");
+        return 2;
+    }
+    stats s;
+    compare(a, b, opt, &s, diff.rgb);
+    int bad_diff = diff.rgb && save(opt->diff_path, &diff);
+    free(diff.rgb);
+    if (bad_diff)
+        return 2;
+    double off = (double)s.off / (double)s.n;
+    double sil = s.in_either ? (double)s.in_both / (double)s.in_either : 1.0;
+    int ok = off <= opt->max_off && sil >= opt->min_sil;
+    if (!opt->quiet)
+        printf("%ux%u off %.5f (%lu px > %g) mean %.3f max %d silhouette %.5f "
+               "(object %lu / %lu px, A only %lu, B only %lu) %s\n",
+               a->w, a->h, off, s.off, opt->tol, s.sum_err / (double)s.n,
+               s.max_err, sil, s.in_a, s.in_b, s.in_a - s.in_both,
+               s.in_b - s.in_both, ok ? "ok" : "FAIL");
+    return ok ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     options opt;
     memset(&opt, 0, sizeof opt);
     int first = parse_options(argc, argv, &opt);
     image a = {0, 0, NULL}, b = {0, 0, NULL};
-    if (load(argv[first], &a) || load(argv[first + 1], &b))
-        return 2;
-    if (a.w != b.w || a.h != b.h) {
-        fprintf(stderr, "imgcmp: sizes differ: %ux%u and %ux%u\n", a.w, a.h,
-                b.w, b.h);
-        return 2;
-    }
-    if (!opt.have_bg)
-        for (int c = 0; c < 3; c++)
-            opt.bg[c] = a.rgb[c];
-    image diff = {a.w, a.h, NULL};
-    if (opt.diff_path && !(diff.rgb = malloc((size_t)a.w * a.h * 3))) {
-        fprintf(stderr, "imgcmp: out of memory\n");
-        return 2;
-    }
-    stats s;
-    compare(&a, &b, &opt, &s, diff.rgb);
-    if (diff.rgb && save(opt.diff_path, &diff))
-        return 2;
-    double off = (double)s.off / (double)s.n;
-    double sil = s.in_either ? (double)s.in_both / (double)s.in_either : 1.0;
-    int ok = off <= opt.max_off && sil >= opt.min_sil;
-    if (!opt.quiet)
-        printf("%ux%u off %.5f (%lu px > %g) mean %.3f max %d silhouette %.5f "
-               "(object %lu / %lu px, A only %lu, B only %lu) %s\n",
-               a.w, a.h, off, s.off, opt.tol, s.sum_err / (double)s.n,
-               s.max_err, sil, s.in_a, s.in_b, s.in_a - s.in_both,
-               s.in_b - s.in_both, ok ? "ok" : "FAIL");
+    int rc = run(argv[first], argv[first + 1], &opt, &a, &b);
     free(a.rgb);
     free(b.rgb);
-    free(diff.rgb);
-    return ok ? 0 : 1;
+    return rc;
 }

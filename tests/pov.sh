@@ -222,7 +222,9 @@ if out=$(csg_cut 2>&1); then pass "csg_inside_vector: $out"; else fail csg_insid
 # (x, y, z) -> <x, z, y>; both are rendered with the reference camera.  The
 # silhouettes must agree; the mirror image of the OpenSCAD strip must not
 # (so the check could see a wrong handedness).  Shading differs (the STL
-# has face normals), so only the silhouettes are compared.
+# has face normals), so only the silhouettes are compared, at >= 99%
+# agreement rather than 99.5%: the solid is a shell 0.004 thick (under half
+# a pixel), which widens the outline by a pixel here and there.
 stl_to_mesh2() {
     awk -v name="$2" 'BEGIN { n = 0 } $1 == "vertex" { x[n] = $2; y[n] = $3; z[n] = $4; n++ }
         END {
@@ -262,7 +264,7 @@ chirality() {
     render "$TMP/mo_mirror.pov" "$TMP/mo_mirror.png" || return 1
     echo "same twist: $($IMGCMP -p 1 -s 0.99 "$TMP/mo_inc.png" "$TMP/mo_scad.png")" || return 1
     $IMGCMP -q -p 1 -s 0.99 "$TMP/mo_inc.png" "$TMP/mo_scad.png" || return 1
-    echo "mirror: $($IMGCMP -p 1 -s 0.99 "$TMP/mo_inc.png" "$TMP/mo_mirror.png")"
+    echo "mirror image (must differ): $($IMGCMP -p 1 -s 0.99 "$TMP/mo_inc.png" "$TMP/mo_mirror.png" | sed 's/ FAIL$/ differs/')"
     ! $IMGCMP -q -p 1 -s 0.99 "$TMP/mo_inc.png" "$TMP/mo_mirror.png"
 }
 if out=$(chirality 2>&1); then pass "chirality_moebius: $(echo $out)"; else fail chirality_moebius "$out"; fi
