@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "job.h"
+#include "pov.h"
 
 /* inside_vector: any direction that no edge is parallel to. POV-Ray decides
  * "inside" by the parity of a ray's crossings along it. */
@@ -41,7 +42,7 @@ static void put_paper_vec(tg_out *o, const double *p, double scale)
 
 /* Writes the POV-Ray identifier of the surface ("Toric_" + name, every
  * character that cannot appear in an identifier replaced by '_'). */
-static void pov_ident(char *buf, size_t size, const char *name)
+void tg_pov_ident(char *buf, size_t size, const char *name)
 {
     size_t n = (size_t)snprintf(buf, size, "Toric_%s", name);
     if (n >= size)
@@ -161,7 +162,7 @@ int tg_write_pov(tg_out *o, const tg_job *job, tg_diag *d)
         tg_diag_plain(d, "pov: scale must be positive");
         return -1;
     }
-    pov_ident(id, sizeof id, job->surf.name);
+    tg_pov_ident(id, sizeof id, job->surf.name);
     put_header(o, job, id);
     tg_out_printf(o, "#declare %s = mesh2 {\n", id);
     put_vectors(o, "vertex_vectors", m->pos, m->nverts, 3, job->scale);

@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "job.h"
+#include "pov.h"
 
 enum { MAX_TEMPLATE = 1 << 20, MAX_KEY = 64 };
 
@@ -74,20 +75,6 @@ static char *read_template(const char *path, tg_diag *d)
     }
     buf[n] = 0;
     return buf;
-}
-
-static void pov_ident(char *buf, size_t size, const char *name)
-{
-    size_t n = (size_t)snprintf(buf, size, "Toric_%s", name);
-    if (n >= size)
-        n = size - 1;
-    for (size_t i = 6; i < n; i++) {
-        char c = buf[i];
-        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                 (c >= '0' && c <= '9') || c == '_';
-        if (!ok)
-            buf[i] = '_';
-    }
 }
 
 /* Paper point p (already affine) as <x, z, y>, scaled. */
@@ -446,7 +433,7 @@ int tg_write_scene(tg_out *o, const tg_job *job, tg_diag *d)
     c.job = job;
     c.dir = job->template_dir ? job->template_dir : "templates";
     c.d = d;
-    pov_ident(c.object, sizeof c.object, job->surf.name);
+    tg_pov_ident(c.object, sizeof c.object, job->surf.name);
     if (!plain_name(name)) {
         tg_diag_plain(d, "bad template name '%s' (letters, digits, '_', '-')", name);
         return -1;
