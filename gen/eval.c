@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "toric.h"
+#include "vec3.h"
 
 /* Value, gradient and Hessian (uu, uv, vv) of a scalar function of q. */
 typedef struct {
@@ -119,18 +120,6 @@ void tg_surface_jet(const tg_surface *s, const double q[2], tg_jet *j)
     }
 }
 
-static void cross(const double a[3], const double b[3], double r[3])
-{
-    r[0] = a[1] * b[2] - a[2] * b[1];
-    r[1] = a[2] * b[0] - a[0] * b[2];
-    r[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 static int finite_point(const double X[4])
 {
     double big = fabs(X[1]) + fabs(X[2]) + fabs(X[3]);
@@ -165,9 +154,9 @@ int tg_surface_point(const tg_surface *s, const double q[2], double p[3],
 static void normal_numerator(const double X[4], const double Xu[4], const double Xv[4], double M[3])
 {
     double a[3], b[3], c[3];
-    cross(Xu + 1, Xv + 1, a);
-    cross(X + 1, Xu + 1, b);
-    cross(Xv + 1, X + 1, c);
+    cross3(Xu + 1, Xv + 1, a);
+    cross3(X + 1, Xu + 1, b);
+    cross3(Xv + 1, X + 1, c);
     for (int i = 0; i < 3; i++)
         M[i] = X[0] * a[i] + Xv[0] * b[i] + Xu[0] * c[i];
 }

@@ -1,0 +1,265 @@
+/* thickness.c - how thick a shell may be: the curvature limit from the
+ * exact surface and the flip limit from the mesh (see shell.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shell.h"
+#include "vec3.h"
+
+/* ---- validity limits ---------------------------------------------------- */
+
+/* Smallest positive root of c0 + c1 x + c2 x^2 with c0 > 0; HUGE_VAL if
+ * none. */
+static double first_root(double c0, double c1, double c2)
+{
+    double best = HUGE_VAL;
+    if (fabs(c2) <= 1e-14 * (fabs(c0) + fabs(c1))) {
+        if (c1 < 0)
+            best = -c0 / c1;
+        return best;
+    }
+    double disc = c1 * c1 - 4 * c2 * c0;
+    if (fabs(disc) <= 1e-12 * c1 * c1) {
+        /* a double root: the face shrinks to a segment or point and grows
+         * again (the sphere's inner sheet at h = 1); rounding would move it
+         * by sqrt(eps), so take the vertex of the parabola */
+        double r = -c1 / (2 * c2);
+        return r > 0 ? r : best;
+    }
+    if (disc < 0)
+        return best;
+    /* cancellation-free pair of roots */
+    double q = -0.5 * (c1 + (c1 >= 0 ? sqrt(disc) : -sqrt(disc)));
+    double r1 = q / c2, r2 = q != 0 ? c0 / q : HUGE_VAL;
+    if (r1 > 0 && r1 < best)
+        best = r1;
+    if (r2 > 0 && r2 < best)
+        best = r2;
+    return best;
+}
+
+double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m)
+{
+    double lim = HUGE_VAL;
+    for (uint32_t f = 0; f < sh->nsheet; f++) {
+        const uint32_t *t = &sh->tri[3 * (size_t)f];
+        double p[3][3], a[3][3], e1[3], e2[3], f1[3], f2[3], n0[3], x[3], y[3];
+        for (int k = 0; k < 3; k++) {
+            memcpy(p[k], &m->pos[3 * (size_t)(t[k] % sh->nverts)], sizeof p[k]);
+            memcpy(a[k], &sh->dir[3 * (size_t)t[k]], sizeof a[k]);
+        }
+        sub3(p[1], p[0], e1);
+        sub3(p[2], p[0], e2);
+        sub3(a[1], a[0], f1);
+        sub3(a[2], a[0], f2);
+        cross3(e1, e2, n0);
+        /* area vector of the offset face along n0: c0 + c1 h + c2 h^2 */
+        double c0 = dot3(n0, n0), c1, c2;
+        cross3(e1, f2, x);
+        cross3(f1, e2, y);
+        c1 = dot3(x, n0) + dot3(y, n0);
+        cross3(f1, f2, x);
+        c2 = dot3(x, n0);
+        if (c0 > 0) {
+            double r = first_root(c0, c1, c2);
+            if (r < lim)
+                lim = r;
+        }
+    }
+    return lim;
+}
+
+/* The quantity whose maximum limits the thickness at domain point q: the
+ * largest |k| for sheets on both sides, the largest k against the outward
+ * normal for a hollow shell.  sign orients the surface normal; 0 when the
+ * curvature does not exist at q. */
+static int bend(const tg_surface *s, const double q[2], double sign,
+                int hollow, double *out)
+{
+    double k1, k2;
+    if (!tg_surface_curvatures(s, q, &k1, &k2))
+        return 0;
+    if (hollow) {
+        k1 *= sign;
+        k2 *= sign;
+        *out = k1 > k2 ? k1 : k2;
+    } else {
+        *out = fabs(k1) > fabs(k2) ? fabs(k1) : fabs(k2);
+    }
+    return 1;
+}
+
+/* Whether q lies in the surface's domain (angles wrapped into it). */
+static int in_domain(const tg_surface *s, double q[2])
+{
+    for (int i = 0; i < 2; i++) {
+        const tg_param *p = &s->param[i];
+        double len = p->hi - p->lo;
+        if (p->periodic && len > 0) {
+            q[i] = p->lo + fmod(fmod(q[i] - p->lo, len) + len, len);
+        } else if (q[i] < p->lo || q[i] > p->hi) {
+            return 0;
+        }
+    }
+    if (s->standard) {
+        const tg_polygon *g = &s->poly;
+        for (int i = 0; i < g->n; i++) {
+            tg_lpt a = g->v[i], b = g->v[(i + 1) % g->n];
+            double c = (double)(b.x - a.x) * (q[1] - a.y) -
+                       (double)(b.y - a.y) * (q[0] - a.x);
+            if (c < 0)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* Pattern search for a local maximum of bend() from q0 (value v0) with
+ * initial steps h0[2]; returns the maximum found. */
+static double refine(const tg_surface *s, const double q0[2], double v0,
+                     const double h0[2], double sign, int hollow)
+{
+    static const int dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                   {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+    double q[2] = {q0[0], q0[1]}, h[2] = {h0[0], h0[1]}, best = v0;
+    for (int iter = 0; iter < 2000 && (h[0] > 1e-13 || h[1] > 1e-13); iter++) {
+        int moved = 0;
+        for (int k = 0; k < 8 && !moved; k++) {
+            double t[2] = {q[0] + dirs[k][0] * h[0], q[1] + dirs[k][1] * h[1]}, v;
+            if (in_domain(s, t) && bend(s, t, sign, hollow, &v) && v > best) {
+                best = v;
+                q[0] = t[0];
+                q[1] = t[1];
+                moved = 1;
+            }
+        }
+        if (!moved) {
+            h[0] *= 0.5;
+            h[1] *= 0.5;
+        }
+    }
+    return best;
+}
+
+enum { TG_REFINE_SEEDS = 16 };
+
+typedef struct {
+    uint32_t v;
+    double value, sign;
+} seed;
+
+/* Keeps the n best seeds (n <= TG_REFINE_SEEDS), sorted descending. */
+static int add_seed(seed *s, int n, seed x)
+{
+    int i;
+    if (n == TG_REFINE_SEEDS && !(x.value > s[n - 1].value))
+        return n;
+    if (n < TG_REFINE_SEEDS)
+        n++;
+    for (i = n - 1; i > 0 && s[i - 1].value < x.value; i--)
+        s[i] = s[i - 1];
+    s[i] = x;
+    return n;
+}
+
+/* Largest bend over the mesh vertices and, on surfaces without singular
+ * vertices, refined on the exact surface from the best vertices.  u: an
+ * outward (or just consistent) direction per vertex, to orient the exact
+ * normal. */
+static double max_bend(const tg_surface *s, const tg_mesh *m, const int res[2],
+                       const double *u, int hollow, int refine_it)
+{
+    seed seeds[TG_REFINE_SEEDS];
+    double best = 0, h[2];
+    int ns = 0;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        double n[3], k1, k2;
+        seed x;
+        const double *q = &m->vparam[2 * (size_t)v];
+        if ((m->vflags[v] & TG_VERT_SINGULAR) || !tg_surface_curvatures(s, q, &k1, &k2) ||
+            !tg_surface_normal(s, q, n))
+            continue;
+        x.v = v;
+        x.sign = dot3(n, &u[3 * (size_t)v]) >= 0 ? 1 : -1;
+        if (!bend(s, q, x.sign, hollow, &x.value))
+            continue;
+        if (x.value > best)
+            best = x.value;
+        ns = add_seed(seeds, ns, x);
+    }
+    if (!refine_it)
+        return best;
+    for (int i = 0; i < 2; i++) {
+        double len = s->param[i].hi - s->param[i].lo;
+        int r = res[i] > 0 ? res[i] : s->res[i] > 0 ? s->res[i] : 64;
+        h[i] = (len > 0 ? len : 1) / r;
+    }
+    for (int i = 0; i < ns; i++) {
+        double b = refine(s, &m->vparam[2 * (size_t)seeds[i].v], seeds[i].value,
+                          h, seeds[i].sign, hollow);
+        if (b > best)
+            best = b;
+    }
+    return best;
+}
+
+/* Size of the mesh's bounding box: the limit of a flat, unbending sheet. */
+static double extent(const tg_topology *t)
+{
+    double ext = 0;
+    for (int k = 0; k < 3; k++)
+        if (t->bbox[3 + k] - t->bbox[k] > ext)
+            ext = t->bbox[3 + k] - t->bbox[k];
+    return ext;
+}
+
+int tg_thickness_limits(const tg_job *job, tg_thickness *th)
+{
+    const tg_mesh *m = job->mesh;
+    tg_shell sh;
+    tg_diag d;
+    double *u, b;
+    int hollow;
+
+    memset(th, 0, sizeof *th);
+    memset(&d, 0, sizeof d);
+    th->kind = TG_SHELL_DISPLAY;
+    if (!m || tg_shell_build(m, &job->topo, &sh, &d) != 0)
+        return -1;
+    th->kind = sh.kind;
+    th->why = sh.why;
+    for (uint32_t v = 0; v < m->nverts; v++)
+        if (m->vflags[v] & TG_VERT_SINGULAR)
+            th->mesh_dependent = 1;
+    /* a direction on the (v,+) side of each vertex, outward for HOLLOW */
+    u = malloc((size_t)m->nverts * 3 * sizeof *u);
+    if (!u) {
+        tg_shell_free(&sh);
+        return -1;
+    }
+    for (uint32_t v = 0; v < m->nverts; v++)
+        for (int k = 0; k < 3; k++)
+            u[3 * (size_t)v + (size_t)k] = -sh.dir[3 * ((size_t)m->nverts + v) + (size_t)k];
+    hollow = sh.kind == TG_SHELL_HOLLOW;
+    b = max_bend(&job->surf, m, job->res, u, hollow, !th->mesh_dependent);
+    th->curvature = b > 0 ? (hollow ? 1 : 2) / b : HUGE_VAL;
+    th->flip = tg_shell_flip_limit(&sh, m);
+    th->limit = th->flip < th->curvature ? th->flip : th->curvature;
+    if (!isfinite(th->limit))
+        th->limit = extent(&job->topo);     /* a plane: nothing bends */
+    free(u);
+    tg_shell_free(&sh);
+    return 0;
+}
+
+double tg_max_thickness(const tg_job *job, tg_shell_kind *kind, int *mesh_dependent)
+{
+    tg_thickness th;
+    tg_thickness_limits(job, &th);
+    if (kind)
+        *kind = th.kind;
+    if (mesh_dependent)
+        *mesh_dependent = th.mesh_dependent;
+    return th.limit;
+}
