@@ -16,7 +16,7 @@ NAMES     = $(notdir $(SPECS:.toric=))
 
 # Debian packages: what each is for is in README.md ("Dependencies").
 DEB_BUILD = gcc make libpng-dev
-DEB_TOOLS = povray openscad admesh xvfb xauth
+DEB_TOOLS = povray openscad admesh
 
 .PHONY: all deps lib gallery test test-core asan clean
 all: deps build/toricgen lib gallery
