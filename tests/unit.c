@@ -340,6 +340,74 @@ TEST(catalogue_normals_agree_with_faces)
     }
 }
 
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf = f ? malloc(1 << 16) : NULL;
+    *len = buf ? fread(buf, 1, (1 << 16) - 64, f) : 0;
+    if (f)
+        fclose(f);
+    return buf;
+}
+
+/* Mutated specs (deterministic: a fixed linear congruential sequence) are
+ * rejected with a positioned message or accepted and meshed; under the
+ * sanitizers any crash, leak or undefined behaviour fails the run. */
+TEST(mutated_specs_never_crash)
+{
+    static const char *const names[] = {"sphere", "moebius", "ring_cyclide", "pear_inclined",
+                                        "hexagon_patch", "cross_cap", "horn1_cyclide"};
+    static const char *const snippets[] = {"(", ")", ",", "-", "^", "/0", "1e308", "pi", "E0",
+                                           "\n", "#", "\"", "sqrt(", "(y, x)", "24", ":z", ".", "all"};
+    uint32_t rng = 12345;
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        char path[128];
+        size_t len;
+        snprintf(path, sizeof path, "scenes/%s.toric", names[k]);
+        char *orig = slurp(path, &len);
+        CHECK(orig && len > 0);
+        for (int it = 0; it < 150; it++) {
+            char buf[1 << 16];
+            size_t n = len;
+            memcpy(buf, orig, len);
+            for (int e = 0; e < 3; e++) {
+                rng = rng * 1103515245u + 12345u;
+                size_t pos = (rng >> 8) % (n + 1);
+                const char *ins = snippets[(rng >> 4) % (sizeof snippets / sizeof *snippets)];
+                size_t il = strlen(ins);
+                if (rng & 1) { /* insert */
+                    memmove(buf + pos + il, buf + pos, n - pos);
+                    memcpy(buf + pos, ins, il);
+                    n += il;
+                } else if (pos < n) { /* delete a few bytes */
+                    size_t del = 1 + (rng >> 20) % 4;
+                    if (del > n - pos)
+                        del = n - pos;
+                    memmove(buf + pos, buf + pos + del, n - pos - del);
+                    n -= del;
+                }
+            }
+            tg_spec sp;
+            tg_surface s;
+            tg_diag d = {0};
+            if (tg_spec_parse(buf, n, "m.toric", NULL, 0, &sp, &d)) {
+                CHECK(d.set && strstr(d.msg, "m.toric"));
+                continue;
+            }
+            if (!tg_surface_build(&sp, &s, &d)) {
+                tg_mesh *m = tg_mesh_build(&s, 6, 6, &d);
+                tg_topology t;
+                if (m)
+                    CHECK(!tg_mesh_topology(m, &t));
+                tg_mesh_free(m);
+                tg_surface_free(&s);
+            }
+            tg_spec_free(&sp);
+        }
+        free(orig);
+    }
+}
+
 int main(void)
 {
     static const struct {
@@ -352,6 +420,7 @@ int main(void)
         T(lattice_polygon_facts), T(sphere_points_and_normals), T(edges_from_structure),
         T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
         T(empty_input_every_entry_point), T(catalogue_normals_agree_with_faces),
+        T(mutated_specs_never_crash),
     };
     for (size_t i = 0; i < sizeof tests / sizeof *tests; i++) {
         int before = failures;
