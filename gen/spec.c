@@ -291,7 +291,10 @@ static int find_define(parser *p, const char *name)
     return -1;
 }
 
-static int st_param(parser *p, tg_loc at)
+/* "param NAME = EXPR" (overridable by -D) or, with derived set, "let NAME =
+ * EXPR": a value computed from others, which -D may not replace, so an
+ * override cannot make the spec inconsistent (a cyclide's c). */
+static int define_param(parser *p, tg_loc at, int derived)
 {
     tg_spec *s = p->s;
     if (s->nparams == TG_MAX_PARAMS)
@@ -310,6 +313,9 @@ static int st_param(parser *p, tg_loc at)
     if (expect(p, '=', "'=' after the parameter name"))
         return -1;
     int def = find_define(p, q->name);
+    if (def >= 0 && derived)
+        return perr(p, name.loc, "'%s' is derived ('let'): set the parameters it is computed from instead",
+                    q->name);
     tg_value v;
     if (eval(p, def < 0, &v))
         return -1;
@@ -324,6 +330,9 @@ static int st_param(parser *p, tg_loc at)
     s->nparams++;
     return 0;
 }
+
+static int st_param(parser *p, tg_loc at) { return define_param(p, at, 0); }
+static int st_let(parser *p, tg_loc at) { return define_param(p, at, 1); }
 
 static int st_domain(parser *p, tg_loc at)
 {
@@ -439,7 +448,8 @@ static const struct {
     {"name", st_name_at},     {"title", st_title_at},
     {"polygon", st_polygon},  {"involution", st_involution},
     {"normals", st_normals},  {"angles", st_angles},
-    {"param", st_param},      {"domain", st_domain},
+    {"param", st_param},      {"let", st_let},
+    {"domain", st_domain},
     {"resolution", st_resolution}, {"point", st_point},
     {"pair", st_pair},
 };
@@ -472,7 +482,7 @@ static int statement(parser *p)
     tg_tok_str(&kw, got, sizeof got);
     return perr(p, kw.loc,
                 "unknown statement '%s' (expected name, title, polygon, involution, "
-                "normals, angles, param, domain, resolution, point or pair)", got);
+                "normals, angles, param, let, domain, resolution, point or pair)", got);
 }
 
 /* Evaluates each -D NAME=EXPR before the spec, with only the built-in names

@@ -173,6 +173,8 @@ if [ -z "$msgs" ]; then pass bad_messages_distinct; else fail bad_messages_disti
 
 err=$("$TG" info scenes/sphere.toric -D nosuch=1 2>&1); rc=$?
 if [ $rc = 1 ] && [[ "$err" == *"no parameter of that name"* ]]; then pass define_unknown_param; else fail define_unknown_param "$err"; fi
+err=$("$TG" info scenes/ring_cyclide.toric -D c=1 2>&1); rc=$?
+if [ $rc = 1 ] && [[ "$err" == "scenes/ring_cyclide.toric:17:5: 'c' is derived"* ]]; then pass define_refuses_derived; else fail define_refuses_derived "$err"; fi
 err=$("$TG" info scenes/ring_cyclide.toric -D d=9 2>&1); rc=$?
 if [ $rc = 1 ] && [[ "$err" == *"sqrt of a negative number"* ]]; then pass define_out_of_range; else fail define_out_of_range "$err"; fi
 err=$("$TG" info scenes/ring_cyclide.toric -D 'a=5/0' 2>&1); rc=$?
