@@ -8,7 +8,8 @@ WARN     = -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes \
 SAN      = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 PNG_LIBS = -lpng
 
-TOOL_SRCS = gen/contactsheet.c
+# libpng tools, not part of toricgen (gen/pov.mk builds them)
+TOOL_SRCS = gen/contactsheet.c gen/rgbpng.c
 GEN_SRCS  = $(filter-out $(TOOL_SRCS),$(sort $(wildcard gen/*.c)))
 GEN_HDRS  = $(wildcard gen/*.h)
 SPECS     = $(sort $(wildcard scenes/*.toric))

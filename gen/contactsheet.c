@@ -9,17 +9,16 @@
  * may be any PNG (alpha is composited on white).  Does not keep colour
  * profiles or metadata; the output is 8-bit RGB.  Exit 0, or 1 on error. */
 #include <math.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "rgbpng.h"
+
+static const unsigned char white[3] = {255, 255, 255};
 enum { GAP = 8, GLYPH_SCALE = 2, LABEL_H = 7 * GLYPH_SCALE + 8 };
 
-typedef struct {
-    unsigned w, h;
-    unsigned char *rgb;
-} image;
+typedef tg_rgb image;
 
 /* 5x7 glyphs, 7 rows top to bottom, bit 4 is the leftmost column. */
 static const char glyph_chars[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ_-.";
@@ -45,31 +44,6 @@ static const unsigned char glyphs[][7] = {
     {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F}, {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00},
     {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C},
 };
-
-static int load(const char *path, image *img)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&pi, path)) {
-        fprintf(stderr, "contactsheet: %s: %s\n", path, pi.message);
-        return -1;
-    }
-    pi.format = PNG_FORMAT_RGB;
-    img->w = pi.width;
-    img->h = pi.height;
-    img->rgb = malloc(PNG_IMAGE_SIZE(pi));
-    png_color white = {255, 255, 255};
-    if (!img->rgb || !png_image_finish_read(&pi, &white, img->rgb, 0, NULL)) {
-        fprintf(stderr, "contactsheet: %s: %s\n", path,
-                img->rgb ? pi.message : "out of memory");
-        png_image_free(&pi);
-        free(img->rgb);
-        img->rgb = NULL;
-        return -1;
-    }
-    return 0;
-}
 
 /* Scales src into the w x h box of dst at (x0, y0), keeping its aspect. */
 static void blit_scaled(const image *src, image *dst, unsigned x0, unsigned y0,
@@ -133,21 +107,6 @@ static void draw_label(image *dst, const char *path, unsigned x0, unsigned y0,
     }
 }
 
-static int save(const char *path, const image *img)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    pi.width = img->w;
-    pi.height = img->h;
-    pi.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&pi, path, 0, img->rgb, 0, NULL)) {
-        fprintf(stderr, "contactsheet: %s: %s\n", path, pi.message);
-        return -1;
-    }
-    return 0;
-}
-
 static void usage(void)
 {
     fprintf(stderr, "usage: contactsheet [-c COLS] [-w TILE_WIDTH] OUT.png IN.png...\n");
@@ -185,7 +144,7 @@ int main(int argc, char **argv)
         return 1;
     }
     for (unsigned k = 0; k < n; k++)
-        if (load(argv[i + (int)k], &in[k])) {
+        if (tg_rgb_load("contactsheet", argv[i + (int)k], white, &in[k])) {
             while (k--)
                 free(in[k].rgb);
             free(in);
@@ -216,7 +175,7 @@ int main(int argc, char **argv)
         free(in[k].rgb);
     }
     free(in);
-    int rc = save(out, &sheet) ? 1 : 0;
+    int rc = tg_rgb_save("contactsheet", out, &sheet) ? 1 : 0;
     free(sheet.rgb);
     return rc;
 }

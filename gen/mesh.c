@@ -26,30 +26,32 @@ typedef struct {
     uint32_t cap_attrs, cap_verts, cap_faces;
 } mbuild;
 
-static int grow(void **p, uint32_t *cap, uint32_t need, size_t elem)
+/* Grows parallel arrays (one record kind: attributes, vertices or faces)
+ * together so that they hold `need` records; they share one capacity. */
+static int grow(void **arrays[], const size_t elem[], int n, uint32_t *cap, uint32_t need)
 {
     if (need <= *cap)
         return 0;
     uint32_t c = *cap ? *cap : 256;
     while (c < need)
         c *= 2;
-    void *q = realloc(*p, (size_t)c * elem);
-    if (!q)
-        return -1;
-    *p = q;
+    for (int i = 0; i < n; i++) {
+        void *q = realloc(*arrays[i], (size_t)c * elem[i]);
+        if (!q)
+            return -1;
+        *arrays[i] = q;
+    }
     *cap = c;
     return 0;
 }
 
-/* The parallel arrays of one record kind share one capacity: each grow call
- * gets a copy of the old capacity and computes the same new one, and the
- * last call stores it. */
 static uint32_t add_attr(mbuild *b, const double uv[2], const double n[3])
 {
     tg_mesh *m = b->m;
-    uint32_t cap_uv = b->cap_attrs, k = m->nattrs;
-    if (grow((void **)&m->uv, &cap_uv, k + 1, 2 * sizeof(double)) ||
-        grow((void **)&m->normal, &b->cap_attrs, k + 1, 3 * sizeof(double)))
+    uint32_t k = m->nattrs;
+    void **arrays[] = {(void **)&m->uv, (void **)&m->normal};
+    const size_t elem[] = {2 * sizeof(double), 3 * sizeof(double)};
+    if (grow(arrays, elem, 2, &b->cap_attrs, k + 1))
         return UINT32_MAX;
     memcpy(m->uv + 2 * k, uv, 2 * sizeof(double));
     memcpy(m->normal + 3 * k, n, 3 * sizeof(double));
@@ -61,11 +63,11 @@ static uint32_t add_vertex(mbuild *b, const double q[2], const double p[3],
                            const double n[3], uint8_t flags)
 {
     tg_mesh *m = b->m;
-    uint32_t k = m->nverts, c1 = b->cap_verts, c2 = b->cap_verts, c3 = b->cap_verts;
-    if (grow((void **)&m->pos, &c1, k + 1, 3 * sizeof(double)) ||
-        grow((void **)&m->vnormal, &c2, k + 1, 3 * sizeof(double)) ||
-        grow((void **)&m->vparam, &c3, k + 1, 2 * sizeof(double)) ||
-        grow((void **)&m->vflags, &b->cap_verts, k + 1, 1))
+    uint32_t k = m->nverts;
+    void **arrays[] = {(void **)&m->pos, (void **)&m->vnormal, (void **)&m->vparam,
+                       (void **)&m->vflags};
+    const size_t elem[] = {3 * sizeof(double), 3 * sizeof(double), 2 * sizeof(double), 1};
+    if (grow(arrays, elem, 4, &b->cap_verts, k + 1))
         return UINT32_MAX;
     memcpy(m->pos + 3 * k, p, 3 * sizeof(double));
     memcpy(m->vnormal + 3 * k, n, 3 * sizeof(double));
@@ -78,9 +80,10 @@ static uint32_t add_vertex(mbuild *b, const double q[2], const double p[3],
 static int add_face(mbuild *b, const uint32_t v[3], const uint32_t a[3])
 {
     tg_mesh *m = b->m;
-    uint32_t k = m->nfaces, c1 = b->cap_faces;
-    if (grow((void **)&m->tri, &c1, k + 1, 3 * sizeof(uint32_t)) ||
-        grow((void **)&m->tri_attr, &b->cap_faces, k + 1, 3 * sizeof(uint32_t)))
+    uint32_t k = m->nfaces;
+    void **arrays[] = {(void **)&m->tri, (void **)&m->tri_attr};
+    const size_t elem[] = {3 * sizeof(uint32_t), 3 * sizeof(uint32_t)};
+    if (grow(arrays, elem, 2, &b->cap_faces, k + 1))
         return -1;
     memcpy(m->tri + 3 * k, v, sizeof(uint32_t) * 3);
     memcpy(m->tri_attr + 3 * k, a, sizeof(uint32_t) * 3);

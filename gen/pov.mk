@@ -3,8 +3,8 @@
 #   lib/NAME.inc        for every scenes/NAME.toric: toricgen pov (write_pov.c)
 #   make gallery        gallery/NAME.png for every spec, the paper's Fig. 12
 #                       and Fig. 14 composites, the contact sheet gallery/index.png
-#   build/contactsheet  gen/contactsheet.c, libpng
-#   build/imgcmp        tests/imgcmp.c, libpng (tests/pov.sh)
+#   build/contactsheet  gen/contactsheet.c + gen/rgbpng.c, libpng
+#   build/imgcmp        tests/imgcmp.c + gen/rgbpng.c, libpng (tests/pov.sh)
 #   make bench-pov      tests/bench_pov.sh: CPU time, mesh2 vs parametric vs primitive
 LIB_INC = $(patsubst scenes/%.toric,lib/%.inc,$(SPECS))
 
@@ -67,10 +67,10 @@ gallery: $(GALLERY_PNG) gallery/index.png
 # re-render every image) on each run
 .SECONDARY: $(patsubst %,build/gallery/%.pov,$(NAMES))
 
-build/contactsheet: gen/contactsheet.c | build
-	$(CC) $(WARN) $(CFLAGS) -o $@ $< $(PNG_LIBS) -lm
-build/imgcmp: tests/imgcmp.c | build
-	$(CC) $(WARN) $(CFLAGS) -o $@ $< $(PNG_LIBS)
+build/contactsheet: gen/contactsheet.c gen/rgbpng.c gen/rgbpng.h | build
+	$(CC) $(WARN) $(CFLAGS) -Igen -o $@ gen/contactsheet.c gen/rgbpng.c $(PNG_LIBS) -lm
+build/imgcmp: tests/imgcmp.c gen/rgbpng.c gen/rgbpng.h | build
+	$(CC) $(WARN) $(CFLAGS) -Igen -o $@ tests/imgcmp.c gen/rgbpng.c $(PNG_LIBS)
 
 # tests/pov.sh needs the comparison tool and the part includes.
 test: build/imgcmp build/parts/pear_lower.inc build/parts/pear_upper.inc

@@ -12,44 +12,6 @@
 
 /* ---- edges and vertex fans --------------------------------------------- */
 
-/* One face corner k of face f seen as the edge tri[k] -> tri[k+1]. */
-typedef struct {
-    uint32_t lo, hi, face, corner;
-} half_edge;
-
-static int cmp_half_edge(const void *pa, const void *pb)
-{
-    const half_edge *a = pa, *b = pb;
-    if (a->lo != b->lo)
-        return a->lo < b->lo ? -1 : 1;
-    if (a->hi != b->hi)
-        return a->hi < b->hi ? -1 : 1;
-    if (a->face != b->face)
-        return a->face < b->face ? -1 : 1;
-    return a->corner < b->corner ? -1 : a->corner > b->corner;
-}
-
-/* All face edges sorted by their unordered vertex pair, so the faces of one
- * edge are adjacent.  NULL when memory runs out. */
-static half_edge *sorted_edges(const tg_mesh *m)
-{
-    size_t n = (size_t)m->nfaces * 3;
-    half_edge *e = malloc((n ? n : 1) * sizeof *e);
-    if (!e)
-        return NULL;
-    for (uint32_t f = 0; f < m->nfaces; f++)
-        for (uint32_t k = 0; k < 3; k++) {
-            uint32_t a = m->tri[3 * f + k], b = m->tri[3 * f + (k + 1) % 3];
-            half_edge *h = &e[3 * (size_t)f + k];
-            h->lo = a < b ? a : b;
-            h->hi = a < b ? b : a;
-            h->face = f;
-            h->corner = k;
-        }
-    qsort(e, n, sizeof *e, cmp_half_edge);
-    return e;
-}
-
 static uint32_t uf_find(uint32_t *parent, uint32_t x)
 {
     while (parent[x] != x) {
@@ -80,7 +42,7 @@ static uint32_t corner_at(const tg_mesh *m, uint32_t f, uint32_t v)
  * form one fan (edge-connected).  A vertex with two fans is a point where
  * the surface touches itself (horn points of a whole horn cyclide).
  * Returns 1 yes, 0 no, -1 out of memory. */
-static int fans_are_manifold(const tg_mesh *m, const half_edge *e)
+static int fans_are_manifold(const tg_mesh *m, const tg_edge_use *e)
 {
     size_t n = (size_t)m->nfaces * 3;
     uint32_t *parent = malloc((n ? n : 1) * sizeof *parent);
@@ -143,7 +105,7 @@ static const char *why_display(const tg_topology *t, int manifold)
 
 tg_shell_kind tg_shell_classify(const tg_mesh *m, const tg_topology *t)
 {
-    half_edge *e = sorted_edges(m);
+    tg_edge_use *e = tg_mesh_sorted_edges(m);
     int manifold = e ? fans_are_manifold(m, e) : 0;
     free(e);
     return kind_of(t, manifold == 1);
@@ -262,7 +224,7 @@ static void emit_sheets(tg_shell *sh, const tg_mesh *m, const signed char *sides
  * its face runs): the quad (a+, a-, b-, b+) closes the upper sheet's edge
  * a+ -> b+ and the lower sheet's b- -> a-.  Walls come in face order. */
 static void emit_walls(tg_shell *sh, const tg_mesh *m, const signed char *sides,
-                       const half_edge *e)
+                       const tg_edge_use *e)
 {
     size_t n = (size_t)m->nfaces * 3;
     for (size_t i = 0; i < n;) {
@@ -315,7 +277,7 @@ static int sort_walls(tg_shell *sh, const uint32_t *keys)
 }
 
 /* Face-order key (3 * face + corner) of each boundary edge, in edge order. */
-static uint32_t *wall_keys(const tg_mesh *m, const half_edge *e, uint32_t *count)
+static uint32_t *wall_keys(const tg_mesh *m, const tg_edge_use *e, uint32_t *count)
 {
     size_t n = (size_t)m->nfaces * 3;
     uint32_t *k = malloc((n ? n : 1) * sizeof *k), nk = 0;
@@ -390,7 +352,7 @@ static void fill_dirs(tg_shell *sh, const double *u, int flip)
 int tg_shell_build(const tg_mesh *m, const tg_topology *t, tg_shell *sh,
                    tg_diag *d)
 {
-    half_edge *e = NULL;
+    tg_edge_use *e = NULL;
     double *ref = NULL, *u = NULL;
     signed char *sides = NULL;
     uint32_t *keys = NULL, nkeys = 0;
@@ -400,7 +362,7 @@ int tg_shell_build(const tg_mesh *m, const tg_topology *t, tg_shell *sh,
     memset(sh, 0, sizeof *sh);
     if (check_faces(m, d) != 0)
         return -1;
-    e = sorted_edges(m);
+    e = tg_mesh_sorted_edges(m);
     ref = malloc((size_t)m->nverts * 3 * sizeof *ref);
     u = malloc((size_t)m->nverts * 3 * sizeof *u);
     if (!e || !ref || !u)

@@ -124,8 +124,9 @@ static int eval_point(parser *p, double out[4])
     return 0;
 }
 
-static int st_name(parser *p)
+static int st_name(parser *p, tg_loc at)
 {
+    (void)at; /* the name token carries its own position */
     tg_spec *s = p->s;
     s->name_loc = p->lx.tok.loc;
     if (copy_ident(p, s->name, "a name (letters, digits, '_')"))
@@ -133,8 +134,9 @@ static int st_name(parser *p)
     return 0;
 }
 
-static int st_title(parser *p)
+static int st_title(parser *p, tg_loc at)
 {
+    (void)at;
     const tg_token *t = &p->lx.tok;
     if (t->kind != TK_STRING)
         return perr(p, t->loc, "expected a quoted title");
@@ -438,14 +440,11 @@ static int st_pair(parser *p, tg_loc at)
 
 typedef int (*statement_fn)(parser *p, tg_loc at);
 
-static int st_name_at(parser *p, tg_loc at) { (void)at; return st_name(p); }
-static int st_title_at(parser *p, tg_loc at) { (void)at; return st_title(p); }
-
 static const struct {
     const char *word;
     statement_fn fn;
 } statements[] = {
-    {"name", st_name_at},     {"title", st_title_at},
+    {"name", st_name},        {"title", st_title},
     {"polygon", st_polygon},  {"involution", st_involution},
     {"normals", st_normals},  {"angles", st_angles},
     {"param", st_param},      {"let", st_let},

@@ -5,39 +5,32 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* An undirected edge with the faces using it. */
-typedef struct {
-    uint32_t lo, hi;        /* vertex indices, lo < hi */
-    uint32_t face;          /* face index */
-    int dir;                /* +1 if the face runs lo -> hi */
-} half;
-
-static int cmp_half(const void *pa, const void *pb)
+static int cmp_edge(const void *pa, const void *pb)
 {
-    const half *a = pa, *b = pb;
+    const tg_edge_use *a = pa, *b = pb;
     if (a->lo != b->lo) return a->lo < b->lo ? -1 : 1;
     if (a->hi != b->hi) return a->hi < b->hi ? -1 : 1;
     if (a->face != b->face) return a->face < b->face ? -1 : 1;
-    return 0;
+    return a->corner < b->corner ? -1 : a->corner > b->corner;
 }
 
-static half *sorted_halves(const tg_mesh *m)
+tg_edge_use *tg_mesh_sorted_edges(const tg_mesh *m)
 {
     size_t n = (size_t)m->nfaces * 3;
-    half *h = malloc((n ? n : 1) * sizeof *h);
-    if (!h)
+    tg_edge_use *e = malloc((n ? n : 1) * sizeof *e);
+    if (!e)
         return NULL;
     for (uint32_t f = 0; f < m->nfaces; f++)
-        for (int c = 0; c < 3; c++) {
-            uint32_t a = m->tri[3 * f + c], b = m->tri[3 * f + (c + 1) % 3];
-            half *e = &h[3 * (size_t)f + c];
-            e->lo = a < b ? a : b;
-            e->hi = a < b ? b : a;
-            e->face = f;
-            e->dir = a < b ? 1 : -1;
+        for (uint32_t k = 0; k < 3; k++) {
+            uint32_t a = m->tri[3 * f + k], b = m->tri[3 * f + (k + 1) % 3];
+            tg_edge_use *u = &e[3 * (size_t)f + k];
+            u->lo = a < b ? a : b;
+            u->hi = a < b ? b : a;
+            u->face = f;
+            u->corner = k;
         }
-    qsort(h, n, sizeof *h, cmp_half);
-    return h;
+    qsort(e, n, sizeof *e, cmp_edge);
+    return e;
 }
 
 static void measures(const tg_mesh *m, tg_topology *t)
@@ -93,7 +86,7 @@ static uint32_t find(uint32_t *up, uint8_t *par, uint32_t f, uint8_t *p)
     return r;
 }
 
-static void orientation(const tg_mesh *m, const half *h, size_t n, tg_topology *t)
+static void orientation(const tg_mesh *m, const tg_edge_use *h, size_t n, tg_topology *t)
 {
     uint32_t *up = malloc((m->nfaces ? m->nfaces : 1) * sizeof *up);
     uint8_t *par = calloc(m->nfaces ? m->nfaces : 1, 1);
@@ -109,7 +102,7 @@ static void orientation(const tg_mesh *m, const half *h, size_t n, tg_topology *
             continue;
         /* Two faces sharing an edge agree when they run it in opposite
          * directions; flip = 1 when they run it the same way. */
-        uint8_t flipneed = h[i].dir == h[i + 1].dir;
+        uint8_t flipneed = tg_edge_forward(m, &h[i]) == tg_edge_forward(m, &h[i + 1]);
         if (flipneed)
             t->oriented = 0;
         uint8_t pa, pb;
@@ -134,7 +127,7 @@ int tg_mesh_topology(const tg_mesh *m, tg_topology *t)
     memset(t, 0, sizeof *t);
     t->vertices = m->nverts;
     t->faces = m->nfaces;
-    half *h = sorted_halves(m);
+    tg_edge_use *h = tg_mesh_sorted_edges(m);
     if (!h)
         return -1;
     size_t n = (size_t)m->nfaces * 3;
@@ -179,7 +172,7 @@ int tg_mesh_topology(const tg_mesh *m, tg_topology *t)
 /* Boundary edges (used by one face), directed as their face runs them. */
 static int boundary_edges(const tg_mesh *m, uint32_t **from, uint32_t **to, uint32_t *count)
 {
-    half *h = sorted_halves(m);
+    tg_edge_use *h = tg_mesh_sorted_edges(m);
     size_t n = (size_t)m->nfaces * 3;
     *count = 0;
     *from = malloc((n ? n : 1) * sizeof **from);
@@ -193,8 +186,9 @@ static int boundary_edges(const tg_mesh *m, uint32_t **from, uint32_t **to, uint
         while (j < n && h[j].lo == h[i].lo && h[j].hi == h[i].hi)
             j++;
         if (j - i == 1) {
-            (*from)[*count] = h[i].dir > 0 ? h[i].lo : h[i].hi;
-            (*to)[*count] = h[i].dir > 0 ? h[i].hi : h[i].lo;
+            int fwd = tg_edge_forward(m, &h[i]);
+            (*from)[*count] = fwd ? h[i].lo : h[i].hi;
+            (*to)[*count] = fwd ? h[i].hi : h[i].lo;
             (*count)++;
         }
         i = j;

@@ -21,6 +21,22 @@ typedef struct {
     double bbox[6];             /* min x y z, max x y z */
 } tg_topology;
 
+/* One use of an edge by a face: corner k of face f is the edge from
+ * tri[3f+k] to tri[3f+(k+1)%3]; lo < hi are its vertices. */
+typedef struct {
+    uint32_t lo, hi, face, corner;
+} tg_edge_use;
+
+/* All 3*nfaces edge uses sorted by (lo, hi, face, corner), so the faces of
+ * one edge are adjacent.  NULL when memory runs out; free with free(). */
+tg_edge_use *tg_mesh_sorted_edges(const tg_mesh *m);
+
+/* Whether edge use e runs from lo to hi in its face. */
+static inline int tg_edge_forward(const tg_mesh *m, const tg_edge_use *e)
+{
+    return m->tri[3 * e->face + e->corner] == e->lo;
+}
+
 /* Returns 0, or -1 when memory runs out. */
 int tg_mesh_topology(const tg_mesh *m, tg_topology *t);
 

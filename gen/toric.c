@@ -106,6 +106,12 @@ static int check_involution(builder *b)
     return 0;
 }
 
+/* c(m) = -m + b: the only involution with two independent angles. */
+static int is_central(const tg_spec *sp)
+{
+    return sp->inv_a[0][0] == -1 && sp->inv_a[1][1] == -1 && !sp->inv_a[0][1] && !sp->inv_a[1][0];
+}
+
 static int normal_index(const tg_surface *s, tg_lpt n)
 {
     for (int i = 0; i < s->nnormals; i++)
@@ -171,8 +177,7 @@ static void auto_roles(builder *b)
             continue;
         }
         int j = normal_index(s, im);
-        int central = sp->inv_a[0][0] == -1 && sp->inv_a[1][1] == -1;
-        int second = central && pairs > 0;
+        int second = is_central(sp) && pairs > 0;
         s->nu_role[i] = second ? TG_ROLE_W : TG_ROLE_Z;
         if (j >= 0 && s->nu_role[j] == TG_ROLE_AUTO)
             s->nu_role[j] = second ? TG_ROLE_WBAR : TG_ROLE_ZBAR;
@@ -498,12 +503,11 @@ static int make_params(builder *b, int angle_param[2])
     tg_surface *s = b->s;
     int has_t = count_role(s, TG_ROLE_T) > 0, has_1mt = count_role(s, TG_ROLE_1MT) > 0;
     int nang = angle_used(s, TG_ROLE_Z) + angle_used(s, TG_ROLE_W);
-    int central = sp->inv_a[0][0] == -1 && sp->inv_a[1][1] == -1 && !sp->inv_a[0][1];
     if (angle_used(s, TG_ROLE_W) && !angle_used(s, TG_ROLE_Z)) {
         tg_diag_at(b->d, sp->normals_loc, "roles w/wbar are the second angle: use z/zbar first");
         return -1;
     }
-    if (nang == 2 && !central) {
+    if (nang == 2 && !is_central(sp)) {
         tg_diag_at(b->d, sp->normals_loc.line ? sp->normals_loc : sp->inv_loc,
                    "under a reflection all conjugate pairs wind around one angle: use z/zbar for all of them");
         return -1;

@@ -18,15 +18,14 @@
  * -d writes a picture of the differences: red is the pixel error (full red
  * above TOL), blue where only A shows the object, green where only B does.
  * It does not align, scale or blur the images: same camera, same pixels. */
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct {
-    unsigned w, h;
-    unsigned char *rgb;     /* 3 bytes per pixel, rows top to bottom */
-} image;
+#include "rgbpng.h"
+
+typedef tg_rgb image;
+static const unsigned char black[3] = {0, 0, 0};
 
 typedef struct {
     double tol, max_off, min_sil;
@@ -39,35 +38,6 @@ typedef struct {
     double sum_err;
     int max_err;
 } stats;
-
-/* Reads any PNG as 8-bit RGB (alpha composited on black).  0 or -1. */
-static int load(const char *path, image *img)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&pi, path)) {
-        fprintf(stderr, "imgcmp: %s: %s\n", path, pi.message);
-        return -1;
-    }
-    pi.format = PNG_FORMAT_RGB;
-    img->w = pi.width;
-    img->h = pi.height;
-    img->rgb = malloc(PNG_IMAGE_SIZE(pi));
-    if (!img->rgb) {
-        png_image_free(&pi);
-        fprintf(stderr, "imgcmp: %s: out of memory\n", path);
-        return -1;
-    }
-    png_color black = {0, 0, 0};
-    if (!png_image_finish_read(&pi, &black, img->rgb, 0, NULL)) {
-        fprintf(stderr, "imgcmp: %s: %s\n", path, pi.message);
-        free(img->rgb);
-        img->rgb = NULL;
-        return -1;
-    }
-    return 0;
-}
 
 static int is_object(const unsigned char *p, const options *opt)
 {
@@ -115,21 +85,6 @@ static void compare(const image *a, const image *b, const options *opt,
             q[2] = oa && !ob ? 255 : 0;
         }
     }
-}
-
-static int save(const char *path, const image *img)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    pi.width = img->w;
-    pi.height = img->h;
-    pi.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&pi, path, 0, img->rgb, 0, NULL)) {
-        fprintf(stderr, "imgcmp: %s: %s\n", path, pi.message);
-        return -1;
-    }
-    return 0;
 }
 
 static void usage(void)
@@ -188,7 +143,7 @@ static int parse_options(int argc, char **argv, options *opt)
  * the caller. */
 static int run(const char *pa, const char *pb, options *opt, image *a, image *b)
 {
-    if (load(pa, a) || load(pb, b))
+    if (tg_rgb_load("imgcmp", pa, black, a) || tg_rgb_load("imgcmp", pb, black, b))
         return 2;
     if (a->w != b->w || a->h != b->h) {
         fprintf(stderr, "imgcmp: sizes differ: %ux%u and %ux%u\n", a->w, a->h,
@@ -205,7 +160,7 @@ static int run(const char *pa, const char *pb, options *opt, image *a, image *b)
     }
     stats s;
     compare(a, b, opt, &s, diff.rgb);
-    int bad_diff = diff.rgb && save(opt->diff_path, &diff);
+    int bad_diff = diff.rgb && tg_rgb_save("imgcmp", opt->diff_path, &diff);
     free(diff.rgb);
     if (bad_diff)
         return 2;

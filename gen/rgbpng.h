@@ -1,0 +1,20 @@
+/* rgbpng.h - 8-bit RGB images read from and written to PNG with libpng.
+ * Shared by the contact sheet (gen/contactsheet.c) and the image test tool
+ * (tests/imgcmp.c); not part of toricgen, which has no libpng dependency. */
+#ifndef TG_RGBPNG_H
+#define TG_RGBPNG_H
+
+typedef struct {
+    unsigned w, h;
+    unsigned char *rgb;     /* 3 bytes per pixel, rows top to bottom */
+} tg_rgb;
+
+/* Reads any PNG as 8-bit RGB, compositing alpha on the colour bg.  Returns
+ * 0, or -1 after printing "prog: path: why" to stderr (img->rgb NULL). */
+int tg_rgb_load(const char *prog, const char *path, const unsigned char bg[3],
+                tg_rgb *img);
+
+/* Writes img as an 8-bit RGB PNG.  0, or -1 after printing the reason. */
+int tg_rgb_save(const char *prog, const char *path, const tg_rgb *img);
+
+#endif
