@@ -38,8 +38,10 @@ endif
 LIB_NAMES = bigmem diag out dtoa lex expr spec lattice polygons toric covering infinity degree eval describe \
             nodes domain refine \
             assemble mesh chord offset \
-            adjacency topology shell thickness job stats \
+            adjacency topology shell thickness u64map distfield marching decimate solid job stats \
             write_obj write_stl write_info write_scad write_pov write_scene
+# What a program linking build/libtoricgen.a needs besides it.
+TG_LIBS   = -lm
 REL_OBJS  = $(LIB_NAMES:%=build/rel/%.o)
 SAN_OBJS  = $(LIB_NAMES:%=build/san/%.o)
 SPECS     = $(sort $(wildcard scenes/*.toric))
@@ -124,13 +126,13 @@ build/inst/main.o: gen/main.c build/inst/templatedir | deps
 
 build/toricgen: build/rel/main.o build/libtoricgen.a
 	$(say) LINK $@
-	$(Q)$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(Q)$(CC) $(CFLAGS) -o $@ $^ $(TG_LIBS)
 build/san/toricgen: build/san/main.o build/san/libtoricgen.a
 	$(say) LINK $@
-	$(Q)$(CC) $(SAN) -o $@ $^ -lm
+	$(Q)$(CC) $(SAN) -o $@ $^ $(TG_LIBS)
 build/inst/toricgen: build/inst/main.o build/libtoricgen.a
 	$(say) LINK $@
-	$(Q)$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(Q)$(CC) $(CFLAGS) -o $@ $^ $(TG_LIBS)
 
 -include $(wildcard build/rel/*.d build/san/*.d build/inst/*.d)
 

@@ -31,6 +31,9 @@ struct tg_job {
     char warning[sizeof ((tg_spec *)0)->warning + 300];
     int degree_state;       /* 0 not computed, 1 computed */
     int degree;
+    tg_mesh *offset;        /* the offset solid, at offset_opt */
+    tg_solid_options offset_opt;
+    tg_solid_stats offset_stats;
 };
 
 static tg_job *finish_load(tg_job *job, int rc, tg_diag *d)
@@ -75,6 +78,7 @@ void tg_job_free(tg_job *job)
         tg_shell_free(&job->shell);
     tg_adjacency_free(job->adj);
     tg_mesh_free(job->mesh);
+    tg_mesh_free(job->offset);
     tg_surface_free(&job->surf);
     tg_spec_free(&job->spec);
     free(job);
@@ -166,10 +170,44 @@ tg_write_options tg_write_defaults(void)
     return o;
 }
 
-/* The printable solid: a shell of the given thickness, or without one the
- * solid a closed two-sided surface bounds. */
+/* Whether opt asks for the offset solid (TG_SOLID_*). */
+static int wants_offset(const tg_shell *sh, const tg_thickness *th, const tg_write_options *opt)
+{
+    if (opt->solid != TG_SOLID_AUTO)
+        return opt->solid == TG_SOLID_OFFSET;
+    if (!opt->has_thickness || !(opt->thickness > 0))
+        return 0;
+    return sh->kind == TG_SHELL_DISPLAY ||
+           (th->mesh_dependent && !(opt->thickness < opt->scale * th->limit));
+}
+
+const tg_mesh *tg_job_offset_solid(tg_job *job, const tg_write_options *opt,
+                                   const tg_solid_stats **stats, tg_diag *d)
+{
+    tg_solid_options so = {.thickness = opt->has_thickness ? opt->thickness : 0,
+                           .scale = opt->scale};
+    if (job->offset && (job->offset_opt.thickness != so.thickness ||
+                        job->offset_opt.scale != so.scale)) {
+        tg_diag_plain(d, "internal error: one job, two offset solids");
+        return NULL;
+    }
+    if (!job->offset) {
+        job->offset = tg_solid_build(&job->surf, &so, &job->offset_stats, d);
+        job->offset_opt = so;
+    }
+    if (stats)
+        *stats = &job->offset_stats;
+    return job->offset;
+}
+
+/* The printable solid: a shell of the given thickness, the offset solid,
+ * or without a thickness the solid a closed two-sided surface bounds. */
 static int write_stl(tg_job *job, const tg_write_options *opt, tg_out *o, tg_diag *d)
 {
+    if (opt->solid == TG_SOLID_OFFSET) {
+        const tg_mesh *so = tg_job_offset_solid(job, opt, NULL, d);
+        return so ? tg_write_stl_offset(o, &job->surf, so, opt->thickness, d) : -1;
+    }
     const tg_shell *sh = tg_job_shell(job, d);
     if (sh && !opt->has_thickness && sh->kind != TG_SHELL_HOLLOW) {
         tg_diag_plain(d, "%s bounds no solid (it is %s): give --thickness H for a printable "
@@ -180,6 +218,10 @@ static int write_stl(tg_job *job, const tg_write_options *opt, tg_out *o, tg_dia
     const tg_thickness *th = sh ? tg_job_thickness(job, d) : NULL;
     if (!th)
         return -1;
+    if (wants_offset(sh, th, opt)) {
+        const tg_mesh *so = tg_job_offset_solid(job, opt, NULL, d);
+        return so ? tg_write_stl_offset(o, &job->surf, so, opt->thickness, d) : -1;
+    }
     return tg_write_stl_solid(o, &job->surf, job->mesh, sh, th, opt, d);
 }
 

@@ -45,6 +45,10 @@ static const char usage[] =
     "                     in the parameters\n"
     "  -D NAME=VALUE      override a 'param' of the spec\n"
     "  --thickness H      shell thickness in output units (scad, stl, pov)\n"
+    "  --solid auto|shell|offset  stl, pov --thickness: the shell offset along the\n"
+    "                     normals, or every point within H/2 of the surface (any\n"
+    "                     surface: self-crossing, singular); auto (default): the\n"
+    "                     shell where it is valid, else the offset solid\n"
     "  --scale S          multiply the paper's coordinates by S (default 1)\n"
     "  --template NAME    scene template (default studio)\n"
     "  --templates DIR    directory of scene templates (default: $TORICGEN_TEMPLATES,\n"
@@ -59,7 +63,7 @@ enum { MAX_DEFINES = 64 };
 enum {
     OPT_OUT = 1 << 0, OPT_RES = 1 << 1, OPT_TOL = 1 << 2, OPT_DEFINE = 1 << 3,
     OPT_THICK = 1 << 4, OPT_SCALE = 1 << 5, OPT_TEMPLATE = 1 << 6, OPT_TEMPLATES = 1 << 7,
-    OPT_VOL2 = 1 << 8, OPT_SPACING = 1 << 9,
+    OPT_VOL2 = 1 << 8, OPT_SPACING = 1 << 9, OPT_SOLID = 1 << 10,
     OPT_MESHING = OPT_RES | OPT_TOL | OPT_DEFINE | OPT_SPACING,
 };
 
@@ -83,8 +87,8 @@ static const struct {
     {"info", TG_FORMAT_INFO, 1, 0, OPT_OUT | OPT_MESHING | OPT_SCALE},
     {"mesh", TG_FORMAT_OBJ, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE},
     {"scad", TG_FORMAT_SCAD, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK},
-    {"stl", TG_FORMAT_STL, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK},
-    {"pov", TG_FORMAT_POV, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK},
+    {"stl", TG_FORMAT_STL, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
+    {"pov", TG_FORMAT_POV, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
     {"scene", TG_FORMAT_SCENE, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_TEMPLATE | OPT_TEMPLATES},
     {"polygons", TG_FORMAT_INFO, 0, 0, OPT_OUT | OPT_VOL2},
 };
@@ -171,7 +175,7 @@ static int add_define(options *op, const char *text)
 
 static const char *const option_names[] = {"-o", "--res", "--tolerance", "-D", "--thickness",
                                            "--scale", "--template", "--templates", "--max-vol2",
-                                           "--spacing"};
+                                           "--spacing", "--solid"};
 
 /* Records that option bit was given; -D may repeat, the others not. */
 static int mark(options *op, unsigned bit)
@@ -221,6 +225,16 @@ static int take_option(options *op, tg_write_options *wo, const char *a, const c
         if (parse_number(val, &wo->thickness) || wo->thickness < 0)
             return bad_usage("--thickness needs a number >= 0", val);
         wo->has_thickness = 1;
+        return 0;
+    }
+    if (!strcmp(a, "--solid")) {
+        if (mark(op, OPT_SOLID))
+            return 2;
+        if (!strcmp(val, "auto") || !strcmp(val, "shell") || !strcmp(val, "offset"))
+            wo->solid = !strcmp(val, "auto") ? TG_SOLID_AUTO
+                        : !strcmp(val, "shell") ? TG_SOLID_SHELL : TG_SOLID_OFFSET;
+        else
+            return bad_usage("--solid needs auto, shell or offset", val);
         return 0;
     }
     if (!strcmp(a, "--scale")) {

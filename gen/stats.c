@@ -25,7 +25,7 @@ const char *tg_stage_name(tg_stage s)
         [TG_STAGE_PARSE] = "parse",         [TG_STAGE_SURFACE] = "surface",
         [TG_STAGE_MESH] = "mesh",           [TG_STAGE_ADJACENCY] = "adjacency",
         [TG_STAGE_TOPOLOGY] = "topology",   [TG_STAGE_SHELL] = "shell",
-        [TG_STAGE_THICKNESS] = "thickness",
+        [TG_STAGE_THICKNESS] = "thickness", [TG_STAGE_SOLID] = "solid",
     };
     return s >= 0 && s < TG_STAGE_COUNT ? names[s] : "?";
 }

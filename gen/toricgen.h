@@ -384,6 +384,42 @@ int tg_thickness_limits(const tg_surface *s, const tg_mesh *m,
                         const tg_topology *t, const tg_shell *sh,
                         tg_thickness *th);
 
+/* ---- offset solids: every surface, thickened ----------------------------- */
+
+/* The points within thickness/2 of the scaled surface: its "thickened
+ * surface", with round rims on open edges, filled corners at singular
+ * points and one body where sheets cross. */
+typedef struct {
+    double thickness;       /* h > 0, in scaled units */
+    double scale;           /* > 0 */
+    double accuracy;        /* how far the boundary may be from the exact
+                               offset (the points at h/2), relative to h;
+                               0: TG_SOLID_ACCURACY */
+} tg_solid_options;
+#define TG_SOLID_ACCURACY 0.02
+
+/* Shell counts of a solid's boundary (every shell is a closed surface). */
+typedef struct {
+    uint32_t shells;        /* connected components of the boundary */
+    long euler;             /* of the whole boundary */
+    uint32_t triangles_sampled; /* before simplification */
+} tg_solid_stats;
+
+/* Builds the boundary of that solid as one closed, oriented 2-manifold
+ * mesh, faces counter-clockwise from outside, pos in scaled units (the
+ * writers' scale is then 1); only pos and tri are filled.  How: a mesh of
+ * the surface at chord error accuracy/10 of h, its distance on a narrow
+ * band of a grid of spacing h/5, marching tetrahedra at h/2 with
+ * crossings placed by exact distances, then decimated (half-edge
+ * collapses by quadric error, docs in gen/decimate.h) within accuracy/4 of
+ * h, keeping it closed and manifold; its vertices all lie on the offset.  Shells beyond the outer one
+ * bound cavities (a closed surface's inside).  stats may be NULL.  NULL
+ * with d set on bad options, when the surface meets infinity, when the
+ * grid or mesh would be too large for the thickness, or when memory runs
+ * out.  Free with tg_mesh_free. */
+tg_mesh *tg_solid_build(const tg_surface *s, const tg_solid_options *opt,
+                        tg_solid_stats *stats, tg_diag *d);
+
 /* ---- writers ------------------------------------------------------------ */
 
 /* Options of the writers; tg_write_defaults() gives scale 1, no thickness,
@@ -397,7 +433,20 @@ typedef struct {
     const char *template_dir;
     const char *spec_path;  /* named in generated headers (file name only);
                                tg_job_write: NULL means the job's spec */
+    int solid;              /* TG_SOLID_*: which solid stl and pov --thickness make */
 } tg_write_options;
+
+/* The printable solid at a thickness h:
+ *   TG_SOLID_SHELL   the surface offset by normals (0 and -h inward on a
+ *                    closed surface, +-h/2 on an open one, flat walls on
+ *                    its rims): valid below the thickness limit only;
+ *   TG_SOLID_OFFSET  the points within h/2 of the surface (tg_solid_build):
+ *                    any surface, any h, round rims;
+ *   TG_SOLID_AUTO    the shell where it is valid, else the offset solid
+ *                    when the surface crosses or touches itself or has a
+ *                    singular point whose shell limit depends on the mesh;
+ *                    a smooth surface beyond its limit is refused. */
+enum { TG_SOLID_AUTO = 0, TG_SOLID_SHELL = 1, TG_SOLID_OFFSET = 2 };
 tg_write_options tg_write_defaults(void);
 
 /* Wavefront OBJ: v (times scale), vt, vn, f v/vt/vn. */
@@ -413,6 +462,10 @@ int tg_write_stl_surface(tg_out *o, const tg_surface *s, const tg_mesh *m,
 int tg_write_stl_solid(tg_out *o, const tg_surface *s, const tg_mesh *m,
                        const tg_shell *sh, const tg_thickness *th,
                        const tg_write_options *opt, tg_diag *d);
+
+/* Binary STL of an offset solid (tg_solid_build: pos already scaled). */
+int tg_write_stl_offset(tg_out *o, const tg_surface *s, const tg_mesh *solid,
+                        double thickness, tg_diag *d);
 
 /* What `info` reports besides the surface, mesh, topology and limits. */
 typedef struct {
@@ -510,6 +563,12 @@ const tg_topology *tg_job_topology(const tg_job *job);
 const tg_shell *tg_job_shell(tg_job *job, tg_diag *d);
 const tg_thickness *tg_job_thickness(tg_job *job, tg_diag *d);
 
+/* The offset solid at opt's thickness and scale (tg_solid_build), built on
+ * first use; *stats (stats may be NULL) its shell counts.  NULL with d
+ * set when it cannot be built, or when asked again at another thickness. */
+const tg_mesh *tg_job_offset_solid(tg_job *job, const tg_write_options *opt,
+                                   const tg_solid_stats **stats, tg_diag *d);
+
 typedef enum {
     TG_FORMAT_INFO,
     TG_FORMAT_OBJ,
@@ -540,6 +599,7 @@ typedef enum {
     TG_STAGE_TOPOLOGY,
     TG_STAGE_SHELL,
     TG_STAGE_THICKNESS,
+    TG_STAGE_SOLID,
     TG_STAGE_COUNT
 } tg_stage;
 void tg_stage_counts(unsigned long counts[TG_STAGE_COUNT]);

@@ -106,6 +106,31 @@ int tg_write_stl_surface(tg_out *o, const tg_surface *s, const tg_mesh *m,
     return finish(o, d);
 }
 
+int tg_write_stl_offset(tg_out *o, const tg_surface *s, const tg_mesh *solid,
+                        double thickness, tg_diag *d)
+{
+    char h[32], what[64];
+    tg_fmt_double(h, thickness);
+    snprintf(what, sizeof what, "offset solid, thickness %s", h);
+    put_header(o, s, solid->nfaces, what);
+    tg_buf *b = malloc(sizeof *b);
+    if (!b) {
+        tg_diag_plain(d, "out of memory");
+        return -1;
+    }
+    tg_buf_init(b, o);
+    for (uint32_t f = 0; f < solid->nfaces; f++) {
+        double p[9];
+        for (size_t k = 0; k < 3; k++)
+            memcpy(&p[3 * k], &solid->pos[3 * (size_t)solid->tri[3 * (size_t)f + k]],
+                   3 * sizeof *p);
+        put_facet(b, p);
+    }
+    tg_buf_flush(b);
+    free(b);
+    return finish(o, d);
+}
+
 /* Rejects a display-only shell, and a thickness outside the safe range
  * with the range in the message (shell.h: also the rules of pov). */
 int tg_check_thickness(const tg_surface *s, const tg_shell *sh, const tg_thickness *th,

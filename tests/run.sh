@@ -3,7 +3,7 @@
 #
 #   tests/run.sh [-k PATTERN] [-g GROUP]... [-j JOBS]
 #     -k PATTERN  only tests whose names match the grep -E pattern
-#     -g GROUP    only these groups (repeatable): openscad openscad2025 povray
+#     -g GROUP    only these groups (repeatable): openscad openscad2025 povray offset
 #                 core core-san unit degree polygons dtoa output property fuzz
 #     -j JOBS     groups run side by side (default 2: this machine's cores;
 #                 POV-Ray's processes spend most of their time waiting)
@@ -28,6 +28,7 @@ all_groups=(
     "openscad tests/scad.sh"
     "openscad2025 tests/scad2025.sh"
     "povray tests/pov.sh"
+    "offset tests/offset.sh"
     "property tests/property.sh"
     "core tests/core.sh"
     "fuzz tests/fuzz.sh"

@@ -27,3 +27,25 @@ reference_volume() {
     *) calc "($(key area "$q") * $h + $h^3 / 12 * $(key int_K "$q")) * $S^3" ;;
     esac
 }
+
+# admesh_val LABEL FILE: the number after "LABEL :" in admesh output
+admesh_val() { sed -n "s/^$1 *: *\([-0-9.]*\).*/\1/p" "$2" | head -1 | awk '{print $1}'; }
+# admesh_ok NAME STL PARTS: admesh finds a clean closed solid of PARTS parts
+# and positive volume (-d only counts the parts: nothing may be reversed)
+admesh_ok() {
+    admesh -e -d "$2" >"$2.admesh" 2>&1
+    local back disc rev parts vol deg
+    back=$(admesh_val "Backwards edges" "$2.admesh")
+    disc=$(sed -n 's/^Total disconnected facets *: *\([0-9]*\).*/\1/p' "$2.admesh")
+    rev=$(admesh_val "Facets reversed" "$2.admesh")
+    deg=$(admesh_val "Degenerate facets" "$2.admesh")
+    parts=$(admesh_val "Number of parts" "$2.admesh")
+    vol=$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/\1/p' "$2.admesh")
+    if [ "$back" = 0 ] && [ "$disc" = 0 ] && [ "$rev" = 0 ] && [ "$deg" = 0 ] &&
+        [ "$parts" = "$3" ] && awk -v v="$vol" 'BEGIN { exit !(v > 0) }'; then
+        echo "$vol"
+        return 0
+    fi
+    fail "$1" "admesh: backwards $back, disconnected $disc, reversed $rev, degenerate $deg, parts $parts (want $3), volume $vol"
+    return 1
+}

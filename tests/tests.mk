@@ -13,7 +13,7 @@
 # which share no code with the generator.
 TEST_TOOLS = build/unit build/scadcheck build/example build/check_implicit \
              build/decasteljau build/imgcmp build/degree_svd build/polycount \
-             build/dtoa_test build/san/dtoa_test build/areas
+             build/dtoa_test build/san/dtoa_test build/areas build/solidcheck
 TEST_DEPS  = deps build/toricgen build/san/toricgen build/inst/toricgen $(TEST_TOOLS) lib \
              build/parts/pear_lower.inc build/parts/pear_upper.inc \
              build/randspec fuzz-tools npm-tools
@@ -23,10 +23,10 @@ build/tests:
 
 build/unit: tests/unit.c build/san/libtoricgen.a | build/tests
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(SAN) -Igen -MMD -MP -MF build/tests/unit.d -o $@ $< build/san/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(SAN) -Igen -MMD -MP -MF build/tests/unit.d -o $@ $< build/san/libtoricgen.a $(TG_LIBS)
 build/scadcheck: tests/scadcheck.c build/libtoricgen.a | build/tests
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -MMD -MP -MF build/tests/scadcheck.d -o $@ $< build/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -MMD -MP -MF build/tests/scadcheck.d -o $@ $< build/libtoricgen.a $(TG_LIBS)
 # the README's example program, extracted from README.md and compiled
 # against the public header only.  Its positional tg_mesh_options
 # initializer predates the spacing field: trailing fields left out are
@@ -36,7 +36,7 @@ build/tests/example.c: README.md | build/tests
 	$(Q)awk '/^```c example$$/ { f = 1; next } /^```/ { f = 0 } f' $< >$@
 build/example: build/tests/example.c build/libtoricgen.a
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) -Wno-missing-field-initializers $(CFLAGS) -Igen -MMD -MP -MF build/tests/example.d -o $@ $< build/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) -Wno-missing-field-initializers $(CFLAGS) -Igen -MMD -MP -MF build/tests/example.d -o $@ $< build/libtoricgen.a $(TG_LIBS)
 build/check_implicit: tests/check_implicit.c | deps build/tests
 	$(say) CC $@
 	$(Q)$(CC) $(WARN) $(CFLAGS) -o $@ $< -lm
@@ -54,17 +54,21 @@ build/polycount: tests/polycount.c | deps build/tests
 # the number formatter against strtod, at full speed and sanitized
 build/dtoa_test: tests/dtoa_test.c build/libtoricgen.a | build/tests
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
 build/san/dtoa_test: tests/dtoa_test.c build/san/libtoricgen.a | build/tests
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(SAN) -Igen -o $@ $< build/san/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(SAN) -Igen -o $@ $< build/san/libtoricgen.a $(TG_LIBS)
+# offset solids against the exact surface (tests/offset.sh)
+build/solidcheck: tests/solidcheck.c build/libtoricgen.a | build/tests
+	$(say) CC $@
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
 # mesh areas at several resolutions in one process (tests/property.sh)
 build/areas: tests/areas.c build/libtoricgen.a | build/tests
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
 build/bench_dtoa: tests/bench_dtoa.c build/libtoricgen.a | build/tests
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
 build/imgcmp: tests/imgcmp.c build/tools/rgbpng.o | build/tests
 	$(say) CC $@
 	$(Q)$(CC) $(WARN) $(CFLAGS) -Itools -MMD -MP -MF build/tests/imgcmp.d -o $@ $< build/tools/rgbpng.o $(PNG_LIBS)
@@ -124,12 +128,12 @@ build/fuzz/libtoricgen.a: $(FUZZ_OBJS)
 build/fuzz/fuzz: tests/fuzz.c build/fuzz/libtoricgen.a | build/fuzz
 	$(say) CC $@
 	$(Q)$(FUZZ_CC) $(WARN) $(FUZZ_SAN) -fsanitize=fuzzer -DTG_LIBFUZZER -Igen -MMD -MP -MF build/fuzz/fuzz.d \
-	  -o $@ $< build/fuzz/libtoricgen.a -lm
+	  -o $@ $< build/fuzz/libtoricgen.a $(TG_LIBS)
 # the same harness as a plain program (gcc, the project's sanitizers): runs
 # the files it is given once each, e.g. the reproducers of tests/fuzz_crashes/
 build/fuzz/replay: tests/fuzz.c build/san/libtoricgen.a | build/fuzz
 	$(say) CC $@
-	$(Q)$(CC) $(WARN) $(SAN) -Igen -MMD -MP -MF build/fuzz/replay.d -o $@ $< build/san/libtoricgen.a -lm
+	$(Q)$(CC) $(WARN) $(SAN) -Igen -MMD -MP -MF build/fuzz/replay.d -o $@ $< build/san/libtoricgen.a $(TG_LIBS)
 # the seed corpus: plain copies of every spec, and three copies of each spec
 # with a 'param' behind a control byte (tests/fuzz.c) that overrides its
 # first or last one (octal 254: first = 2.5 at 6x8, 305: last = 1 at 4x4,

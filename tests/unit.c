@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "decimate.h"
 #include "expr.h"
 #include "lattice.h"
 #include "lex.h"
@@ -432,6 +433,30 @@ TEST(job_refuses_a_second_mesh)
     tg_job_free(job);
 }
 
+/* An octahedron: no collapse within error 0 (every vertex is a corner),
+ * and at any error never below the smallest closed manifold it can
+ * reach, with every edge still in two faces. */
+TEST(decimate_keeps_a_closed_manifold)
+{
+    static const double pos[] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+    static const uint32_t oct[] = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4,
+                                   2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    uint32_t tri[24];
+    memcpy(tri, oct, sizeof tri);
+    CHECK(tg_decimate(pos, 6, tri, 8, 0) == 8 && !memcmp(tri, oct, sizeof tri));
+    uint32_t n = tg_decimate(pos, 6, tri, 8, 100);
+    CHECK(n >= 4 && n <= 8);
+    tg_mesh *m = tg_mesh_new(6, 0, n);
+    memcpy(m->pos, pos, sizeof pos);
+    memcpy(m->tri, tri, 3 * n * sizeof *tri);
+    tg_adjacency *a = tg_adjacency_build(m);
+    tg_topology t;
+    CHECK(a && !tg_topology_compute(m, a, &t) && t.closed && t.manifold_fans && t.oriented &&
+          t.euler - (long)t.unused_vertices == 2);
+    tg_adjacency_free(a);
+    tg_mesh_free(m);
+}
+
 TEST(empty_input_every_entry_point)
 {
     tg_spec sp;
@@ -474,6 +499,16 @@ TEST(empty_input_every_entry_point)
     CHECK(!tg_write_stl_surface(&o, s, &empty, &t, 1, &d));
     memset(&d, 0, sizeof d);
     CHECK(tg_write_pov(&o, s, &empty, &t, &wo, &d) == -1 && d.set);
+    tg_solid_options so = {.thickness = 0, .scale = 1};
+    memset(&d, 0, sizeof d);
+    CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "thickness"));
+    so = (tg_solid_options){.thickness = 0.1, .scale = NAN};
+    memset(&d, 0, sizeof d);
+    CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "scale"));
+    so = (tg_solid_options){.thickness = 1e-9, .scale = 1};
+    memset(&d, 0, sizeof d);
+    CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "too small"));
+    CHECK(tg_decimate(NULL, 0, NULL, 0, 1) == 0);
     tg_membuf_free(&b);
     tg_job_free(job);
     tg_spec_free(&sp);
@@ -615,7 +650,7 @@ int main(int argc, char **argv)
         T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
-        T(empty_input_every_entry_point),
+        T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
         T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
     };
     const char *pattern = argc > 1 ? argv[1] : "";

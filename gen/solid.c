@@ -1,0 +1,219 @@
+/* solid.c - the offset solid of any surface: a fine mesh of it, its
+ * distance field, marching tetrahedra at half the thickness, and
+ * simplification (toricgen.h, "offset solids"). */
+#include "decimate.h"
+#include "diag.h"
+#include "distfield.h"
+#include "marching.h"
+#include "stats.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Grid spacing per thickness: the marching triangles then stay within
+ * about 1 % of h of the offset where it is round (open rims, radius h/2). */
+enum { CELLS_PER_THICKNESS = 5 };
+
+/* The fine mesh's chord error and the simplifier's, per accuracy. */
+#define SOURCE_SHARE 0.1
+#define SIMPLIFY_SHARE 0.25
+
+/* The largest size (bounding-box diagonal) per thickness: beyond it the
+ * band's grid would outgrow its bounds anyway (TG_FIELD_MAX_BRICKS), and
+ * the fine mesh would take long to learn that. */
+#define MAX_SIZE_PER_THICKNESS 1000
+
+/* Refuses a thickness too small for the surface's size, measured on a
+ * coarse mesh. */
+static int check_size(const tg_surface *s, const tg_solid_options *o, tg_diag *d)
+{
+    tg_mesh_options mo = {.tolerance = 1e-2};
+    tg_mesh *m = tg_mesh_build(s, &mo, d);
+    if (!m)
+        return -1;
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t i = 0; i < 3 * (size_t)m->nverts; i++) {
+        lo[i % 3] = fmin(lo[i % 3], m->pos[i]);
+        hi[i % 3] = fmax(hi[i % 3], m->pos[i]);
+    }
+    int projective = m->projective;
+    tg_mesh_free(m);
+    double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+    double size = o->scale * sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (projective) {
+        tg_diag_plain(d, "%s meets infinity: it has no bounded solid", tg_surface_name(s));
+        return -1;
+    }
+    if (!(o->thickness * MAX_SIZE_PER_THICKNESS >= size)) {
+        tg_diag_plain(d, "thickness %g is too small for the surface's size %g: the offset "
+                         "solid needs a thickness of at least size/%d = %g",
+                      o->thickness, size, MAX_SIZE_PER_THICKNESS, size / MAX_SIZE_PER_THICKNESS);
+        return -1;
+    }
+    return 0;
+}
+
+/* A mesh of s with chord error err (paper units), scaled. */
+static tg_mesh *source_mesh(const tg_surface *s, double scale, double err, tg_diag *d)
+{
+    tg_mesh_options mo = {.tolerance_abs = err};
+    tg_mesh *m = tg_mesh_build(s, &mo, d);
+    for (size_t i = 0; m && i < 3 * (size_t)m->nverts; i++)
+        m->pos[i] *= scale;
+    return m;
+}
+
+/* Connected components of the faces of m across their edges. */
+static uint32_t count_shells(const tg_mesh *m, const tg_adjacency *a)
+{
+    uint32_t *up = malloc((size_t)m->nfaces * sizeof *up), n = m->nfaces;
+    if (!up)
+        return 0;
+    for (uint32_t f = 0; f < m->nfaces; f++)
+        up[f] = f;
+    for (uint32_t e = 0; e < a->nedges; e++)
+        for (uint32_t u = a->first[e] + 1; u < a->first[e + 1]; u++) {
+            uint32_t x = a->use[a->first[e]].face, y = a->use[u].face;
+            while (up[x] != x)
+                x = up[x] = up[up[x]];
+            while (up[y] != y)
+                y = up[y] = up[up[y]];
+            if (x != y) {
+                up[x > y ? x : y] = x > y ? y : x;
+                n--;
+            }
+        }
+    free(up);
+    return n;
+}
+
+/* Whether m is a closed oriented 2-manifold without degenerate faces;
+ * its shells and Euler characteristic go to st. */
+static int check_solid(const tg_mesh *m, tg_solid_stats *st)
+{
+    tg_adjacency *a = tg_adjacency_build(m);
+    tg_topology t;
+    int ok = a && tg_topology_compute(m, a, &t) == 0 && t.closed && t.manifold_fans &&
+             t.oriented && t.degenerate_faces == 0 && t.unused_vertices == 0 && t.volume > 0;
+    if (ok) {
+        st->euler = t.euler;
+        st->shells = count_shells(m, a);
+        ok = st->shells > 0;
+    }
+    tg_adjacency_free(a);
+    return ok;
+}
+
+/* The marching result as a mesh, keeping the faces keep (3 indices each,
+ * nkeep faces) and only the vertices they use. */
+static tg_mesh *soup_mesh(const tg_soup *sp, const uint32_t *keep, uint32_t nkeep)
+{
+    uint32_t *map = malloc((size_t)sp->nverts * sizeof *map), nv = 0;
+    if (!map)
+        return NULL;
+    for (uint32_t v = 0; v < sp->nverts; v++)
+        map[v] = UINT32_MAX;
+    for (size_t c = 0; c < 3 * (size_t)nkeep; c++)
+        if (map[keep[c]] == UINT32_MAX)
+            map[keep[c]] = nv++;
+    tg_mesh *m = tg_mesh_new(nv, 0, nkeep);
+    if (m) {
+        for (uint32_t v = 0; v < sp->nverts; v++)
+            if (map[v] != UINT32_MAX)
+                memcpy(&m->pos[3 * (size_t)map[v]], &sp->pos[3 * (size_t)v], 3 * sizeof(double));
+        for (size_t c = 0; c < 3 * (size_t)nkeep; c++)
+            m->tri[c] = map[keep[c]];
+    }
+    free(map);
+    return m;
+}
+
+/* The marching faces decimated within err (scaled units): the faces
+ * kept, or NULL; *nkeep their number. */
+static uint32_t *simplify(const tg_soup *sp, double err, uint32_t *nkeep)
+{
+    uint32_t *keep = malloc(3 * (size_t)(sp->nfaces ? sp->nfaces : 1) * sizeof *keep);
+    if (!keep)
+        return NULL;
+    if (sp->nfaces)
+        memcpy(keep, sp->tri, 3 * (size_t)sp->nfaces * sizeof *keep);
+    *nkeep = tg_decimate(sp->pos, sp->nverts, keep, sp->nfaces, err);
+    if (*nkeep == UINT32_MAX) {
+        free(keep);
+        return NULL;
+    }
+    return keep;
+}
+
+static int check_options(const tg_solid_options *o, tg_diag *d)
+{
+    if (!(o->thickness > 0 && isfinite(o->thickness))) {
+        tg_diag_plain(d, "an offset solid needs a thickness > 0, not %g", o->thickness);
+        return -1;
+    }
+    if (!(o->scale > 0 && isfinite(o->scale))) {
+        tg_diag_plain(d, "the scale must be > 0, not %g", o->scale);
+        return -1;
+    }
+    if (!(o->accuracy >= 0 && o->accuracy < 1)) {
+        tg_diag_plain(d, "the offset solid's accuracy must be in (0, 1), not %g", o->accuracy);
+        return -1;
+    }
+    return 0;
+}
+
+tg_mesh *tg_solid_build(const tg_surface *s, const tg_solid_options *opt,
+                        tg_solid_stats *stats, tg_diag *d)
+{
+    if (check_options(opt, d) || check_size(s, opt, d))
+        return NULL;
+    tg_stage_ran(TG_STAGE_SOLID);
+    double h = opt->thickness, acc = opt->accuracy > 0 ? opt->accuracy : TG_SOLID_ACCURACY;
+    tg_solid_stats st = {0}, raw = {0};
+    tg_mesh *src = source_mesh(s, opt->scale, SOURCE_SHARE * acc * h / opt->scale, d);
+    tg_adjacency *a = src ? tg_adjacency_build(src) : NULL;
+    tg_field field = {0};
+    tg_soup soup = {0};
+    tg_mesh *out = NULL;
+    if (!src)
+        return NULL;
+    double g = h / CELLS_PER_THICKNESS;
+    if (!a)
+        tg_diag_plain(d, "out of memory");
+    else if (tg_field_build(&field, src->pos, src->tri, src->nfaces, a, g, h / 2 + 2 * g, d) == 0 &&
+             tg_march(&field, h / 2, &soup, d) == 0) {
+        raw.triangles_sampled = soup.nfaces;
+        uint32_t nkeep = 0, *keep = simplify(&soup, SIMPLIFY_SHARE * acc * h, &nkeep);
+        out = keep ? soup_mesh(&soup, keep, nkeep) : NULL;
+        st.triangles_sampled = soup.nfaces;
+        free(keep);
+        tg_mesh *whole = soup_mesh(&soup, soup.tri, soup.nfaces);
+        if (!whole || !check_solid(whole, &raw)) {
+            /* marching tetrahedra make a closed manifold by construction */
+            if (whole)
+                tg_diag_plain(d, "internal error: the sampled boundary is not a closed "
+                                 "oriented manifold");
+            else
+                tg_diag_plain(d, "out of memory");
+            tg_mesh_free(out);
+            out = NULL;
+        } else if (!out || !check_solid(out, &st) || st.shells != raw.shells ||
+                   st.euler != raw.euler) {
+            /* the simplifier changed the topology: keep every triangle */
+            tg_mesh_free(out);
+            out = whole;
+            whole = NULL;
+            st = raw;
+        }
+        st.triangles_sampled = soup.nfaces;
+        tg_mesh_free(whole);
+    }
+    tg_soup_free(&soup);
+    tg_field_free(&field);
+    tg_adjacency_free(a);
+    tg_mesh_free(src);
+    if (out && stats)
+        *stats = st;
+    return out;
+}

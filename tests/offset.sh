@@ -1,0 +1,108 @@
+# tests/offset.sh - the offset group: `toricgen stl --thickness H` of the
+# surfaces a normal-offset shell cannot thicken (self-crossing, touching
+# itself, singular points and corners), and of the sphere and the torus,
+# whose offset solids have closed-form volumes.  Sourced by tests/run.sh
+# after tests/lib.sh (pass, fail, $TG, $TMP).
+#
+# Each surface at scale 20 and two thicknesses, 4 % and 7 % of its
+# bounding-box diagonal (what one would print: 2.8 and 4.8 mm on the
+# 69 mm cross-cap):
+#   offset-NAME-K         toricgen stl writes it
+#   offset-admesh-NAME-K  admesh -e -d: 0 backwards edges, 0 disconnected
+#                         facets, nothing reversed or degenerate, and as
+#                         many parts as the boundary has shells
+#   offset-topo-NAME-K    build/solidcheck (its own code, the exact surface's
+#                         points only from the library): every edge used once
+#                         in each direction, and the shells and Euler
+#                         characteristic of the table in README.md ("Offset
+#                         solids")
+#   offset-volume-NAME-K  the STL's volume within 3 % of a Monte Carlo count
+#                         of the points within H/2 of the exact surface
+#                         (176k stratified points; for sphere and torus, of
+#                         the closed form too)
+#   offset-dev-NAME-K     the boundary against the exact offset (points at
+#                         H/2), both ways, away from singular points: the
+#                         99th percentile within 2 % of H, the largest
+#                         within 25 % (the largest sit on the concave creases
+#                         where two sheets' offsets meet, which marching
+#                         tetrahedra cut: README.md, "Offset solids")
+# Two surfaces run at a time.
+SCALE=20
+OFFSET_SURFACES=${OFFSET_SURFACES:-"scenes/cross_cap scenes/horn2_cyclide scenes/horn1_cyclide
+    scenes/spindle_cyclide scenes/horn2_biangle scenes/cubic_revolution scenes/horn1_part
+    tests/print/trapezoid_patch tests/print/pentagon_patch scenes/sphere scenes/torus"}
+. tests/solids.sh
+if ! command -v admesh >/dev/null; then
+    fail offset-tools "admesh is needed (apt-get install admesh)"
+    return 0 2>/dev/null || exit 0
+fi
+make -s build/solidcheck >"$TMP/make.log" 2>&1 || { fail offset-build "$(tail -5 "$TMP/make.log")"; return 0 2>/dev/null || exit 0; }
+
+# shells and Euler characteristic of the boundary at thickness K % (README.md
+# table): while the H/2-neighbourhood retracts onto the surface X its
+# boundary has Euler characteristic 2 chi(X) (4 for the closed sphere-like
+# images and the cross-cap, 0 for the torus, 2 for discs); at 7 % the
+# 1-horn and spindle cyclides' inner cavity has closed
+expect_topology() {
+    case $1:$2 in
+    cross_cap:*|horn2_biangle:*|sphere:*) echo "2 4" ;;
+    horn2_cyclide:*|horn1_cyclide:4|spindle_cyclide:4) echo "3 4" ;;
+    horn1_cyclide:7|spindle_cyclide:7) echo "2 2" ;;
+    torus:*) echo "2 0" ;;
+    *) echo "1 2" ;;
+    esac
+}
+
+# closed forms: the points within H/2 of a sphere of radius S and of a
+# torus R = 4 S, r = 3 S are shells between radii S -+ H/2, tubes r -+ H/2
+closed_form() {
+    case $1 in
+    sphere) calc "4 * atan2(0, -1) / 3 * (($SCALE + $2 / 2)^3 - ($SCALE - $2 / 2)^3)" ;;
+    torus) calc "2 * atan2(0, -1)^2 * 4 * $SCALE * ((3 * $SCALE + $2 / 2)^2 - (3 * $SCALE - $2 / 2)^2)" ;;
+    esac
+}
+
+# one_surface SPEC: all checks of it, output to $TMP/NAME.out
+one_surface() {
+    local spec=$1.toric n diag k h stl c want v mc force
+    n=$(basename "$1")
+    diag=$($TG info "$spec" | awk -v s=$SCALE '$1 == "bbox:" { print sqrt(($5-$2)^2 + ($6-$3)^2 + ($7-$4)^2) * s }')
+    for k in 4 7; do
+        h=$(calc "$k / 100 * $diag")
+        stl=$TMP/$n-$k.stl c=$TMP/$n-$k.check
+        # auto picks the offset solid for all but the smooth sphere and torus
+        case $n in sphere|torus) force="--solid offset" ;; *) force="" ;; esac
+        if ! $TG stl "$spec" --scale $SCALE --thickness "$h" $force -o "$stl" >"$stl.log" 2>&1; then
+            fail "offset-$n-$k" "$(tail -2 "$stl.log")"
+            continue
+        fi
+        pass "offset-$n-$k" "H = $h"
+        build/solidcheck "$spec" "$h" $SCALE "$stl" >"$c" 2>&1 || { fail "offset-topo-$n-$k" "$(tail -2 "$c")"; continue; }
+        set -- $(expect_topology "$n" $k)
+        if [ "$(key bad_edges "$c")" = 0 ] && [ "$(key shells "$c")" = "$1" ] && [ "$(key euler "$c")" = "$2" ]; then
+            pass "offset-topo-$n-$k" "$1 shells, euler $2"
+        else
+            fail "offset-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c") (want $1 shells, euler $2)"
+        fi
+        v=$(admesh_ok "offset-admesh-$n-$k" "$stl" "$1") && pass "offset-admesh-$n-$k" "$1 parts, volume $v"
+        v=$(key volume "$c") mc=$(key volume_mc "$c") want=$(closed_form "$n" "$h")
+        if rel_ok "$v" "$mc" 0.03 && { [ -z "$want" ] || rel_ok "$v" "$want" 0.01; }; then
+            pass "offset-volume-$n-$k" "$v, Monte Carlo $mc +- $(key volume_mc_sigma "$c")${want:+, closed form $want}"
+        else
+            fail "offset-volume-$n-$k" "$v, Monte Carlo $mc +- $(key volume_mc_sigma "$c")${want:+, closed form $want (1 %)}"
+        fi
+        if awk -v a="$(key dev_out_p99 "$c")" -v b="$(key dev_in_p99 "$c")" -v x="$(key dev_out "$c")" \
+               -v y="$(key dev_in "$c")" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= 0.25 && y <= 0.25) }'; then
+            pass "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c"), max $(key dev_out "$c") / $(key dev_in "$c") of H"
+        else
+            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") (25 %) of H"
+        fi
+    done
+}
+
+for s in $OFFSET_SURFACES; do
+    one_surface "$s" >"$TMP/$(basename "$s").out" 2>&1 &
+    while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
+done
+wait
+for s in $OFFSET_SURFACES; do cat "$TMP/$(basename "$s").out"; done
