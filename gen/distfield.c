@@ -13,58 +13,53 @@
  * coordinates fit in 21 bits of a key; memory is what really limits). */
 enum { MAX_AXIS_POINTS = 1 << 16 };
 
-/* Squared distance from x to triangle abc (C. Ericson, "Real-Time
- * Collision Detection", 5.1.5: the closest point by Voronoi regions). */
-static double dist2_tri(const double x[3], const double a[3], const double b[3],
-                        const double c[3])
+/* The point q of triangle abc nearest to x, and its squared distance
+ * (C. Ericson, "Real-Time Collision Detection", 5.1.5: the closest point
+ * by Voronoi regions). */
+static double closest_on_tri(const double x[3], const double a[3], const double b[3],
+                             const double c[3], double q[3])
 {
-    double ab[3], ac[3], ax[3], bx[3], cx[3], p[3];
+    double ab[3], ac[3], ax[3], bx[3], cx[3];
     sub3(b, a, ab);
     sub3(c, a, ac);
     sub3(x, a, ax);
-    double d1 = dot3(ab, ax), d2 = dot3(ac, ax);
-    if (d1 <= 0 && d2 <= 0)
-        return dot3(ax, ax);
+    double d1 = dot3(ab, ax), d2 = dot3(ac, ax), v = 0, w = 0;
     sub3(x, b, bx);
     double d3 = dot3(ab, bx), d4 = dot3(ac, bx);
-    if (d3 >= 0 && d4 <= d3)
-        return dot3(bx, bx);
-    double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-        double v = d1 / (d1 - d3);
-        for (int k = 0; k < 3; k++)
-            p[k] = ax[k] - v * ab[k];
-        return dot3(p, p);
-    }
     sub3(x, c, cx);
     double d5 = dot3(ab, cx), d6 = dot3(ac, cx);
-    if (d6 >= 0 && d5 <= d6)
-        return dot3(cx, cx);
-    double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-        double w = d2 / (d2 - d6);
-        for (int k = 0; k < 3; k++)
-            p[k] = ax[k] - w * ac[k];
-        return dot3(p, p);
+    double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    if (d1 <= 0 && d2 <= 0) {
+        /* vertex a */
+    } else if (d3 >= 0 && d4 <= d3) {
+        v = 1;
+    } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        v = d1 / (d1 - d3);
+    } else if (d6 >= 0 && d5 <= d6) {
+        w = 1;
+    } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        w = d2 / (d2 - d6);
+    } else if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+        w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        v = 1 - w;
+    } else {
+        double den = 1 / (va + vb + vc);
+        v = vb * den;
+        w = vc * den;
     }
-    double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-        double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        for (int k = 0; k < 3; k++)
-            p[k] = bx[k] - w * (c[k] - b[k]);
-        return dot3(p, p);
+    double e[3];
+    for (int k = 0; k < 3; k++) {
+        q[k] = a[k] + v * ab[k] + w * ac[k];
+        e[k] = x[k] - q[k];
     }
-    double den = 1 / (va + vb + vc), v = vb * den, w = vc * den;
-    for (int k = 0; k < 3; k++)
-        p[k] = ax[k] - v * ab[k] - w * ac[k];
-    return dot3(p, p);
+    return dot3(e, e);
 }
 
-static double dist2_face(const tg_field *f, const double x[3], uint32_t t)
+static double dist2_face(const tg_field *f, const double x[3], uint32_t t, double q[3])
 {
     const uint32_t *v = &f->tri[3 * (size_t)t];
-    return dist2_tri(x, &f->pos[3 * (size_t)v[0]], &f->pos[3 * (size_t)v[1]],
-                     &f->pos[3 * (size_t)v[2]]);
+    return closest_on_tri(x, &f->pos[3 * (size_t)v[0]], &f->pos[3 * (size_t)v[1]],
+                          &f->pos[3 * (size_t)v[2]], q);
 }
 
 static uint64_t brick_key(int32_t bx, int32_t by, int32_t bz)
@@ -146,7 +141,7 @@ static int scatter(tg_field *f, uint32_t t, const int32_t lo[3], const int32_t h
                             double x[3];
                             tg_field_point(f, g, x);
                             int k = i[0] + TG_BRICK * i[1] + TG_BRICK * TG_BRICK * i[2];
-                            double cur = br->dist[k], d2 = dist2_face(f, x, t);
+                            double q[3], cur = br->dist[k], d2 = dist2_face(f, x, t, q);
                             if (d2 < cur * cur) {
                                 br->dist[k] = (float)sqrt(d2);
                                 br->tri[k] = t;
@@ -237,20 +232,22 @@ void tg_field_free(tg_field *f)
     memset(f, 0, sizeof *f);
 }
 
-double tg_field_distance(const tg_field *f, const double x[3], uint32_t hint, uint32_t *tri)
+double tg_field_closest(const tg_field *f, const double x[3], uint32_t hint, double q[3],
+                        uint32_t *tri)
 {
     uint32_t cur = hint;
-    double best = dist2_face(f, x, cur);
+    double best = dist2_face(f, x, cur, q), p[3];
     for (int step = 0; step < 1000; step++) {
         uint32_t next = UINT32_MAX;
         for (int k = 0; k < 3; k++) {
             uint32_t g = f->fnext[3 * (size_t)cur + k];
             if (g == UINT32_MAX)
                 continue;
-            double d2 = dist2_face(f, x, g);
+            double d2 = dist2_face(f, x, g, p);
             if (d2 < best) {
                 best = d2;
                 next = g;
+                memcpy(q, p, sizeof p);
             }
         }
         if (next == UINT32_MAX)
@@ -260,4 +257,40 @@ double tg_field_distance(const tg_field *f, const double x[3], uint32_t hint, ui
     if (tri)
         *tri = cur;
     return sqrt(best);
+}
+
+double tg_field_nearest(const tg_field *f, const double x[3], double q[3], uint32_t *tri)
+{
+    int32_t base[3];
+    for (int k = 0; k < 3; k++) {
+        double t = floor((x[k] - f->origin[k]) / f->spacing);
+        base[k] = (int32_t)fmin(fmax(t, -1), f->n[k]);
+    }
+    uint32_t seen[8], nseen = 0, best_tri = UINT32_MAX;
+    double best = INFINITY;
+    for (int c = 0; c < 8; c++) {
+        int32_t i[3] = {base[0] + (c & 1), base[1] + (c >> 1 & 1), base[2] + (c >> 2 & 1)};
+        if (i[0] < 0 || i[1] < 0 || i[2] < 0 || i[0] >= f->n[0] || i[1] >= f->n[1] ||
+            i[2] >= f->n[2])
+            continue;
+        const tg_brick *br = tg_field_brick(f, i[0] / TG_BRICK, i[1] / TG_BRICK, i[2] / TG_BRICK);
+        uint32_t t = br ? br->tri[i[0] % TG_BRICK + TG_BRICK * (i[1] % TG_BRICK) +
+                                  TG_BRICK * TG_BRICK * (i[2] % TG_BRICK)]
+                        : UINT32_MAX;
+        uint32_t j = 0;
+        while (j < nseen && seen[j] != t)
+            j++;
+        if (t == UINT32_MAX || j < nseen)
+            continue;
+        seen[nseen++] = t;
+        double p[3], d = tg_field_closest(f, x, t, p, &t);
+        if (d < best) {
+            best = d;
+            best_tri = t;
+            memcpy(q, p, sizeof p);
+        }
+    }
+    if (tri)
+        *tri = best_tri;
+    return best;
 }

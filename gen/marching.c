@@ -32,7 +32,6 @@ typedef struct {
     /* the cube being cut */
     int32_t base[3];
     float val[8];
-    uint32_t hint[8];
 } march;
 
 static int permutation_is_even(const int p[4])
@@ -65,24 +64,34 @@ static int grow_soup(tg_soup *s, int verts, int faces)
     return 0;
 }
 
-/* The crossing on the edge from grid point p (value fp - level < 0 or not)
- * to q: regula falsi on the exact distance, kept 1/100 of the edge from
- * the ends. */
+/* The crossing on the edge from grid point p (value fp, measured from the
+ * level) to q (fq, the other sign): the Illinois variant of regula falsi
+ * on the exact distance, until it is within 1e-4 of the level's size
+ * (at most 10 steps), kept 1/100 of the edge from the ends. */
 static void crossing(const march *m, const double p[3], const double q[3], double fp,
-                     double fq, uint32_t hint, double x[3])
+                     double fq, double x[3])
 {
     double t0 = 0, t1 = 1, f0 = fp, f1 = fq, t = fp / (fp - fq);
-    for (int it = 0; it < 2; it++) {
+    int side = 0;
+    for (int it = 0; it < 10; it++) {
         t = fmin(fmax(t, 0.01), 0.99);
         for (int k = 0; k < 3; k++)
             x[k] = p[k] + t * (q[k] - p[k]);
-        double ft = tg_field_distance(m->f, x, hint, &hint) - m->level;
+        double qq[3], ft = tg_field_nearest(m->f, x, qq, NULL) - m->level;
+        if (fabs(ft) <= 1e-4 * m->level)
+            return;
         if ((ft < 0) == (f0 < 0)) {
             t0 = t;
             f0 = ft;
+            if (side == -1)
+                f1 /= 2;
+            side = -1;
         } else {
             t1 = t;
             f1 = ft;
+            if (side == 1)
+                f0 /= 2;
+            side = 1;
         }
         t = t0 + (t1 - t0) * f0 / (f0 - f1);
     }
@@ -117,8 +126,7 @@ static uint32_t edge_vertex(march *m, int a, int b)
     corner_point(m, lo, p);
     corner_point(m, hi, q);
     double fp = m->val[lo] - m->level, fq = m->val[hi] - m->level;
-    uint32_t hint = m->hint[lo] != UINT32_MAX ? m->hint[lo] : m->hint[hi];
-    crossing(m, p, q, fp, fq, hint, &s->pos[3 * (size_t)s->nverts]);
+    crossing(m, p, q, fp, fq, &s->pos[3 * (size_t)s->nverts]);
     return s->nverts++;
 }
 
@@ -190,7 +198,6 @@ static int load_cube(march *m, const tg_brick *const nb[8], const int32_t local[
         int i = (l[0] % TG_BRICK) + TG_BRICK * (l[1] % TG_BRICK) +
                 TG_BRICK * TG_BRICK * (l[2] % TG_BRICK);
         m->val[c] = br ? br->dist[i] : INFINITY;
-        m->hint[c] = br ? br->tri[i] : UINT32_MAX;
         below += m->val[c] < m->level;
     }
     return below > 0 && below < 8;

@@ -26,9 +26,8 @@ typedef struct {
 } tg_soup;
 
 /* Builds the level set distance = level of f into *out (zeroed first).
- * Crossings are placed by the exact distance along each edge (two steps of
- * regula falsi from linear interpolation), at least 1/100 of the edge from
- * either end.  Returns 0, or -1 with d set when memory runs out or the
+ * Crossings are placed by the exact distance along each edge (regula
+ * falsi to 1e-4 of the level), at least 1/100 of the edge from either end.  Returns 0, or -1 with d set when memory runs out or the
  * result would have more than TG_MAX_FACES faces. */
 int tg_march(const tg_field *f, double level, tg_soup *out, tg_diag *d);
 void tg_soup_free(tg_soup *s);

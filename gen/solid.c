@@ -2,8 +2,10 @@
  * distance field, marching tetrahedra at half the thickness, and
  * simplification (toricgen.h, "offset solids"). */
 #include "decimate.h"
+#include "bigmem.h"
 #include "diag.h"
 #include "distfield.h"
+#include "levelfit.h"
 #include "marching.h"
 #include "stats.h"
 
@@ -15,9 +17,22 @@
  * about 1 % of h of the offset where it is round (open rims, radius h/2). */
 enum { CELLS_PER_THICKNESS = 5 };
 
-/* The fine mesh's chord error and the simplifier's, per accuracy. */
+/* The fine mesh's chord error, the simplifier's and the largest distance
+ * of an edge's midpoint from the offset, per accuracy. */
 #define SOURCE_SHARE 0.1
 #define SIMPLIFY_SHARE 0.25
+#define FIT_SHARE 0.25
+enum { FIT_ROUNDS = 8 };
+
+/* Marching's corners cut at creases and rims, split back onto the offset. */
+static int fit(const tg_field *f, double level, double tol, tg_soup *s, tg_diag *d)
+{
+    if (tg_level_fit(f, level, tol, FIT_ROUNDS, s) >= 0)
+        return 0;
+    tg_diag_plain(d, "out of memory (or more than %d triangles) fitting the offset solid",
+                  TG_MAX_FACES);
+    return -1;
+}
 
 /* The largest size (bounding-box diagonal) per thickness: beyond it the
  * band's grid would outgrow its bounds anyway (TG_FIELD_MAX_BRICKS), and
@@ -129,21 +144,69 @@ static tg_mesh *soup_mesh(const tg_soup *sp, const uint32_t *keep, uint32_t nkee
     return m;
 }
 
-/* The marching faces decimated within err (scaled units): the faces
- * kept, or NULL; *nkeep their number. */
-static uint32_t *simplify(const tg_soup *sp, double err, uint32_t *nkeep)
+/* sp decimated within err (scaled units) into *out (zeroed first): the
+ * same vertices, fewer faces.  Returns 0, or -1 when
+ * memory runs out. */
+static int decimated(const tg_soup *sp, double err, tg_soup *out)
 {
-    uint32_t *keep = malloc(3 * (size_t)(sp->nfaces ? sp->nfaces : 1) * sizeof *keep);
-    if (!keep)
-        return NULL;
-    if (sp->nfaces)
-        memcpy(keep, sp->tri, 3 * (size_t)sp->nfaces * sizeof *keep);
-    *nkeep = tg_decimate(sp->pos, sp->nverts, keep, sp->nfaces, err);
-    if (*nkeep == UINT32_MAX) {
-        free(keep);
-        return NULL;
+    memset(out, 0, sizeof *out);
+    out->pos = tg_big_alloc(3 * ((size_t)sp->nverts + 1) * sizeof *out->pos);
+    out->tri = tg_big_alloc(3 * ((size_t)sp->nfaces + 1) * sizeof *out->tri);
+    if (!out->pos || !out->tri) {
+        tg_soup_free(out);
+        return -1;
     }
-    return keep;
+    out->capverts = out->nverts = sp->nverts;
+    out->capfaces = sp->nfaces;
+    memcpy(out->pos, sp->pos, 3 * (size_t)sp->nverts * sizeof *out->pos);
+    if (sp->nfaces)
+        memcpy(out->tri, sp->tri, 3 * (size_t)sp->nfaces * sizeof *out->tri);
+    out->nfaces = tg_decimate(out->pos, out->nverts, out->tri, sp->nfaces, err);
+    if (out->nfaces == UINT32_MAX) {
+        tg_soup_free(out);
+        return -1;
+    }
+    return 0;
+}
+
+/* The boundary at distance h/2 of the field: marched, fitted and
+ * decimated; the undecimated one when decimation changed the
+ * shells or the Euler characteristic. */
+static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats *st,
+                         tg_diag *d)
+{
+    tg_soup soup, dec = {0};
+    tg_solid_stats raw = {0};
+    double level = h / 2, tol = FIT_SHARE * acc * h;
+    if (tg_march(f, level, &soup, d))
+        return NULL;
+    tg_mesh *whole = NULL, *out = NULL;
+    if (fit(f, level, tol, &soup, d))
+        goto done;
+    whole = soup_mesh(&soup, soup.tri, soup.nfaces);
+    if (!whole || !check_solid(whole, &raw)) {
+        /* marching tetrahedra and edge splits keep a closed manifold */
+        tg_diag_plain(d, whole ? "internal error: the sampled boundary is not a closed "
+                                 "oriented manifold" : "out of memory");
+        goto done;
+    }
+    raw.triangles_sampled = soup.nfaces;
+    *st = raw;
+    if (decimated(&soup, SIMPLIFY_SHARE * acc * h, &dec) == 0)
+        out = soup_mesh(&dec, dec.tri, dec.nfaces);
+    if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler) {
+        st->triangles_sampled = raw.triangles_sampled;
+    } else {
+        tg_mesh_free(out);
+        out = whole;
+        whole = NULL;
+        *st = raw;
+    }
+done:
+    tg_mesh_free(whole);
+    tg_soup_free(&dec);
+    tg_soup_free(&soup);
+    return out;
 }
 
 static int check_options(const tg_solid_options *o, tg_diag *d)
@@ -170,46 +233,18 @@ tg_mesh *tg_solid_build(const tg_surface *s, const tg_solid_options *opt,
         return NULL;
     tg_stage_ran(TG_STAGE_SOLID);
     double h = opt->thickness, acc = opt->accuracy > 0 ? opt->accuracy : TG_SOLID_ACCURACY;
-    tg_solid_stats st = {0}, raw = {0};
+    tg_solid_stats st = {0};
     tg_mesh *src = source_mesh(s, opt->scale, SOURCE_SHARE * acc * h / opt->scale, d);
     tg_adjacency *a = src ? tg_adjacency_build(src) : NULL;
     tg_field field = {0};
-    tg_soup soup = {0};
     tg_mesh *out = NULL;
     if (!src)
         return NULL;
     double g = h / CELLS_PER_THICKNESS;
     if (!a)
         tg_diag_plain(d, "out of memory");
-    else if (tg_field_build(&field, src->pos, src->tri, src->nfaces, a, g, h / 2 + 2 * g, d) == 0 &&
-             tg_march(&field, h / 2, &soup, d) == 0) {
-        raw.triangles_sampled = soup.nfaces;
-        uint32_t nkeep = 0, *keep = simplify(&soup, SIMPLIFY_SHARE * acc * h, &nkeep);
-        out = keep ? soup_mesh(&soup, keep, nkeep) : NULL;
-        st.triangles_sampled = soup.nfaces;
-        free(keep);
-        tg_mesh *whole = soup_mesh(&soup, soup.tri, soup.nfaces);
-        if (!whole || !check_solid(whole, &raw)) {
-            /* marching tetrahedra make a closed manifold by construction */
-            if (whole)
-                tg_diag_plain(d, "internal error: the sampled boundary is not a closed "
-                                 "oriented manifold");
-            else
-                tg_diag_plain(d, "out of memory");
-            tg_mesh_free(out);
-            out = NULL;
-        } else if (!out || !check_solid(out, &st) || st.shells != raw.shells ||
-                   st.euler != raw.euler) {
-            /* the simplifier changed the topology: keep every triangle */
-            tg_mesh_free(out);
-            out = whole;
-            whole = NULL;
-            st = raw;
-        }
-        st.triangles_sampled = soup.nfaces;
-        tg_mesh_free(whole);
-    }
-    tg_soup_free(&soup);
+    else if (tg_field_build(&field, src->pos, src->tri, src->nfaces, a, g, h / 2 + 2 * g, d) == 0)
+        out = boundary(&field, h, acc, &st, d);
     tg_field_free(&field);
     tg_adjacency_free(a);
     tg_mesh_free(src);

@@ -21,11 +21,11 @@
 #                         (176k stratified points; for sphere and torus, of
 #                         the closed form too)
 #   offset-dev-NAME-K     the boundary against the exact offset (points at
-#                         H/2), both ways, away from singular points: the
-#                         99th percentile within 2 % of H, the largest
-#                         within 25 % (the largest sit on the concave creases
-#                         where two sheets' offsets meet, which marching
-#                         tetrahedra cut: README.md, "Offset solids")
+#                         H/2), both ways, farther than 2 H from singular
+#                         points: the 99th percentile within 2 % of H, the
+#                         largest within 10 % (the largest sit on the
+#                         concave creases where two sheets' offsets meet and
+#                         on tight rims: README.md, "Offset solids")
 # Two surfaces run at a time.
 SCALE=20
 OFFSET_SURFACES=${OFFSET_SURFACES:-"scenes/cross_cap scenes/horn2_cyclide scenes/horn1_cyclide
@@ -92,10 +92,10 @@ one_surface() {
             fail "offset-volume-$n-$k" "$v, Monte Carlo $mc +- $(key volume_mc_sigma "$c")${want:+, closed form $want (1 %)}"
         fi
         if awk -v a="$(key dev_out_p99 "$c")" -v b="$(key dev_in_p99 "$c")" -v x="$(key dev_out "$c")" \
-               -v y="$(key dev_in "$c")" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= 0.25 && y <= 0.25) }'; then
+               -v y="$(key dev_in "$c")" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= 0.10 && y <= 0.10) }'; then
             pass "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c"), max $(key dev_out "$c") / $(key dev_in "$c") of H"
         else
-            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") (25 %) of H"
+            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") (10 %) of H"
         fi
     done
 }

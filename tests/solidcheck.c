@@ -23,7 +23,7 @@
  *                                (p +- h/2 n at the dense mesh's vertices,
  *                                where no other sheet is nearer) of their
  *                                distance to FILE's facets / h
- * each also as KEY_p99, the 99th percentile; both leave out points within EXCLUDE * h (default 1.5) of a
+ * each also as KEY_p99, the 99th percentile; both leave out points within EXCLUDE * h (default 2) of a
  * singular point of the surface (a vertex the mesh flags singular). */
 #include <math.h>
 #include <stdint.h>
@@ -319,7 +319,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: solidcheck SPEC THICKNESS SCALE FILE.stl [EXCLUDE]\n");
         return 2;
     }
-    double h = atof(argv[2]), scale = atof(argv[3]), excl = argc > 5 ? atof(argv[5]) : 1.5;
+    double h = atof(argv[2]), scale = atof(argv[3]), excl = argc > 5 ? atof(argv[5]) : 2;
     tg_diag d = {0};
     tg_job *job = tg_job_from_file(argv[1], NULL, 0, &d);
     tg_mesh_options mo = {.tolerance_abs = h / 250 / scale};
