@@ -78,7 +78,7 @@ endef
 deps:
 	$(call install_debs,$(DEB_BUILD) $(DEB_TOOLS),exit 1)
 	$(call install_debs,$(DEB_FUZZ),echo "(the fuzz group will replay its reproducers only)")
-	$(if $(HAVE_NODE),,$(call install_debs,$(DEB_NPM),echo "(the openscad2025 group will fail)"))
+	$(if $(HAVE_NODE),,$(call install_debs,$(DEB_NPM),echo "(the openscad2025 group will fail: node is missing)"))
 
 build/rel build/san:
 	@mkdir -p $@

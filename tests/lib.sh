@@ -36,6 +36,15 @@ fail() {
     echo "FAIL $TG_PREFIX$1: $2"
     echo "fail $TG_PREFIX$1 $DT" >>"$TG_COUNTS"
 }
+# skip REASON: the whole group cannot run here (a tool it needs cannot be
+# had on this machine, e.g. the npm registry is out of reach): prints
+# "SKIP GROUP: REASON" and records it in $TG_SKIPS, which tests/run.sh
+# lists before its summary line.  A skip is neither a pass nor a fail: the
+# group's script returns after it, so none of its tests is counted.
+skip() {
+    echo "SKIP ${TG_GROUP:-?}: $1"
+    echo "${TG_GROUP:-?} ($1)" >>"${TG_SKIPS:-/dev/null}"
+}
 # check NAME CMD... : passes when CMD exits 0; shows its output otherwise
 check() {
     local name=$1; shift

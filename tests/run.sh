@@ -5,12 +5,16 @@
 #     -k PATTERN  only tests whose names match the grep -E pattern
 #     -g GROUP    only these groups (repeatable): openscad openscad2025 povray
 #                 core core-san unit degree polygons dtoa output property fuzz
+#                 install runner
 #     -j JOBS     groups run side by side (default 2: this machine's cores;
 #                 POV-Ray's processes spend most of their time waiting)
 #
 # Every test prints "ok NAME 0.42s" or "FAIL NAME: why".  Groups run in
 # parallel; each group's lines are shown together when it ends.  The end is
-# the ten slowest tests and the summary line "N passed, N failed".
+# the ten slowest tests and the summary line "N passed, N failed"; a group
+# that cannot run on this machine says "SKIP GROUP: why" and is listed on a
+# line "skipped groups: GROUP (why)" just before the summary (a skip counts
+# neither as passed nor as failed).
 set -u
 cd "$(dirname "$0")/.."
 filter="" jobs=2 groups=()
@@ -38,6 +42,7 @@ all_groups=(
     "dtoa tests/dtoa.sh"
     "output tests/output.sh"
     "install tests/install.sh"
+    "runner tests/runner.sh"
 )
 [ ${#groups[@]} = 0 ] && for g in "${all_groups[@]}"; do groups+=("${g%% *}"); done
 
@@ -51,7 +56,8 @@ run_group() { # run_group NAME SCRIPT VARS...
     mkdir -p "$RUN/$name/tmp"
     local t0=$EPOCHREALTIME
     (
-        export TG_COUNTS="$RUN/$name/counts" TMP="$RUN/$name/tmp"
+        export TG_COUNTS="$RUN/$name/counts" TMP="$RUN/$name/tmp" TG_GROUP=$name \
+            TG_SKIPS="$RUN/$name/skipped"
         : >"$TG_COUNTS"
         for v in "$@"; do export "${v?}"; done
         echo "== $name"
@@ -95,5 +101,9 @@ sort -k3 -rn "$RUN/all" | head -10 | awk '{ printf "  %6.2fs %s\n", $3, $2 }'
 passed=$(grep -c '^pass ' "$RUN/all")
 failed=$(grep -c '^fail ' "$RUN/all")
 awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "== %.0f s wall\n", b - a }'
+# a skipped group (tests/lib.sh, skip) is named again next to the summary,
+# so that nobody takes its silence for a pass
+skipped=$(cat "$RUN"/*/skipped 2>/dev/null | awk '{ printf "%s%s", (NR > 1 ? "; " : ""), $0 }')
+[ -n "$skipped" ] && echo "skipped groups: $skipped"
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ] && [ "$passed" -gt 0 ]

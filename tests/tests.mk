@@ -186,7 +186,12 @@ fuzz-tools: build/san/libtoricgen.a | deps
 #                    npm cache (build/npm/cache); nothing is fetched again
 #                    while build/npm/installed is newer than the lock files.
 #                    Never fails: without node/npm or the registry it says
-#                    so, and the openscad2025 group fails with the same note.
+#                    so, leaves no node_modules behind and keeps npm's
+#                    messages in build/npm/npm-ci.log; the openscad2025 group
+#                    then skips itself loudly when that log says the registry
+#                    was out of reach (SKIP openscad2025, and listed by
+#                    tests/run.sh next to its summary), and fails on any other
+#                    npm error.
 # To change a version: edit tests/npm/package.json, then
 #   cd tests/npm && npm install --package-lock-only --omit-lockfile-registry-resolved
 # (the lock file keeps versions and integrity hashes, no registry address).
@@ -199,13 +204,17 @@ HAVE_NODE = $(shell command -v node >/dev/null 2>&1 && command -v npm 2>/dev/nul
 
 $(NPM_DIR)/installed: $(NPM_LOCK) | deps
 	@mkdir -p $(NPM_DIR)
-	@rm -f $@
+	@rm -f $@ $(NPM_DIR)/npm-ci.log
 	cp $(NPM_LOCK) $(NPM_DIR)/
-	cd $(NPM_DIR) && timeout 600 npm ci --omit=optional --ignore-scripts --no-audit --no-fund \
-	  --cache "$$PWD/cache" --fetch-retries=1 --loglevel=error
+	@command -v npm >/dev/null || { echo "npm: command not found" | tee $(NPM_DIR)/npm-ci.log; exit 1; }
+	cd $(NPM_DIR) && { timeout 600 npm ci --omit=optional --ignore-scripts --no-audit --no-fund \
+	  --cache "$$PWD/cache" --fetch-retries=1 --loglevel=error || echo "npm ci: exit $$?"; } 2>&1 | tee npm-ci.log; \
+	  ! grep -q '^npm ci: exit' npm-ci.log
 	@touch $@
 
 .PHONY: npm-tools
 npm-tools: | deps
-	@$(MAKE) -s --no-print-directory $(NPM_DIR)/installed || \
-	  echo "npm-tools: could not install tests/npm/ into $(NPM_DIR) (node, npm or the npm registry missing); the openscad2025 group will fail"
+	@$(MAKE) -s --no-print-directory $(NPM_DIR)/installed || { \
+	  rm -rf $(NPM_DIR)/node_modules; \
+	  echo "npm-tools: could not install tests/npm/ into $(NPM_DIR) (npm's messages: $(NPM_DIR)/npm-ci.log);" \
+	    "the openscad2025 group will be skipped (SKIP openscad2025) if the npm registry was out of reach, and fail otherwise"; }
