@@ -170,8 +170,13 @@ POVRAY      ?= povray
 GALLERY_W   ?= 800
 GALLERY_H   ?= 600
 # +A0.3: antialiasing for the thin iso-parameter lines; -D: no display
-# window.  POV-Ray's messages go to build/log/NAME.log, shown when it fails.
-GALLERY_POV  = +W$(GALLERY_W) +H$(GALLERY_H) +A0.3 +AM2 +R3 -D +FN
+# window; +WT1: one render thread, which makes the pixels the same on every
+# run (with several threads POV-Ray 3.7's adaptive antialiasing differs
+# between runs, also without jitter), so a fresh `make` rewrites the
+# committed gallery/index.png with the same pixels; `make -j2` keeps both
+# cores busy.  POV-Ray's messages go to build/log/NAME.log, shown when it
+# fails.
+GALLERY_POV  = +W$(GALLERY_W) +H$(GALLERY_H) +A0.3 +AM2 +R3 -D +FN +WT1
 # $(call povray,SCENE,OUT.png,LOGNAME,OPTIONS): renders next to OUT and
 # moves the image into place, so an interrupted render leaves nothing
 define povray
