@@ -38,7 +38,7 @@ endif
 LIB_NAMES = bigmem diag out dtoa lex expr spec lattice polygons toric covering infinity degree eval describe \
             nodes domain refine \
             assemble mesh chord offset \
-            adjacency topology shell thickness u64map distfield marching decimate levelfit solid job stats \
+            adjacency topology shell thickness u64map distfield marching decimate solid job stats \
             write_obj write_stl write_info write_scad write_pov write_scene
 # What a program linking build/libtoricgen.a needs besides it.
 TG_LIBS   = -lm
@@ -261,14 +261,19 @@ gallery/fig%.png: scenes/fig%.pov $(FIG_DEPS) | deps
 
 # Printable solids as POV-Ray sees them: 'toricgen pov --thickness H'
 # declares Toric_NAME_Solid beside the surface (H below info's
-# max_thickness).  The Moebius strip's, cut open, is in the gallery.
+# max_thickness, or an offset solid).  The Moebius strip's, the
+# cross-cap's and the 2-horn cyclide's, cut open, are in the gallery.
 SOLID_THICKNESS_moebius = 0.1
+# The cross-cap and the 2-horn cyclide cross or touch themselves: their
+# solids are offset solids (every point within H/2), at about 4 % of size.
+SOLID_THICKNESS_cross_cap = 0.16
+SOLID_THICKNESS_horn2_cyclide = 0.8
 build/stamp/solids/%.inc: scenes/%.toric build/toricgen
 	$(call generate,pov --thickness $(SOLID_THICKNESS_$*),$<,build/solids/$*.inc)
 build/solids/%.inc: build/stamp/solids/%.inc
 	$(Q)[ -f $@ ] || build/toricgen pov scenes/$*.toric --thickness $(SOLID_THICKNESS_$*) -o $@
-gallery/moebius_solid.png: scenes/moebius_solid.pov build/solids/moebius.inc $(TEMPLATES) | deps
-	$(call povray,$<,$@,moebius_solid,)
+gallery/%_solid.png: scenes/%_solid.pov build/solids/%.inc $(TEMPLATES) | deps
+	$(call povray,$<,$@,$*_solid,)
 
 # The two quadric patches of the pear (Fig. 14): not catalogue entries.
 build/stamp/parts/%.inc: templates/parts/%.toric build/toricgen
@@ -288,7 +293,8 @@ gallery: $(GALLERY_PNG) $(POLYGON_PNG) gallery/index.png
             $(patsubst %,build/stamp/gallery/%.pov,$(NAMES)) $(LIB_SCAD:%=build/stamp/%) \
             $(LIB_INC:%=build/stamp/%) build/stamp/parts/pear_lower.inc build/stamp/parts/pear_upper.inc \
             $(POLYGON_PNG:gallery/%=build/stamp/gallery/%) build/stamp/gallery/fig1.png \
-            build/stamp/solids/moebius.inc
+            build/stamp/solids/moebius.inc build/stamp/solids/cross_cap.inc \
+            build/stamp/solids/horn2_cyclide.inc
 
 # ---- make install -----------------------------------------------------------
 # The usual places under PREFIX (DESTDIR for staged installs):

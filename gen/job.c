@@ -298,7 +298,11 @@ static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_di
 static int write_pov_solid(tg_job *job, const tg_write_options *opt, tg_out *o, tg_diag *d)
 {
     const tg_shell *sh;
-    const tg_thickness *th = shell_limits(job, &sh, d);
+    const tg_thickness *th = opt->solid == TG_SOLID_OFFSET ? NULL : shell_limits(job, &sh, d);
+    if (opt->solid == TG_SOLID_OFFSET || (th && wants_offset(sh, th, opt))) {
+        const tg_mesh *so = tg_job_offset_solid(job, opt, NULL, d);
+        return so ? tg_write_pov_offset(o, &job->surf, job->mesh, &job->topo, so, opt, d) : -1;
+    }
     return th ? tg_write_pov_solid(o, &job->surf, job->mesh, &job->topo, sh, th, opt, d) : -1;
 }
 

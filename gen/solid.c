@@ -5,7 +5,6 @@
 #include "bigmem.h"
 #include "diag.h"
 #include "distfield.h"
-#include "levelfit.h"
 #include "marching.h"
 #include "stats.h"
 
@@ -21,23 +20,12 @@ enum { CELLS_PER_THICKNESS = 5 };
  * of an edge's midpoint from the offset, per accuracy. */
 #define SOURCE_SHARE 0.1
 #define SIMPLIFY_SHARE 0.25
-#define FIT_SHARE 0.25
-enum { FIT_ROUNDS = 8 };
 
-/* Marching's corners cut at creases and rims, split back onto the offset. */
-static int fit(const tg_field *f, double level, double tol, tg_soup *s, tg_diag *d)
-{
-    if (tg_level_fit(f, level, tol, FIT_ROUNDS, s) >= 0)
-        return 0;
-    tg_diag_plain(d, "out of memory (or more than %d triangles) fitting the offset solid",
-                  TG_MAX_FACES);
-    return -1;
-}
-
-/* The largest size (bounding-box diagonal) per thickness: beyond it the
- * band's grid would outgrow its bounds anyway (TG_FIELD_MAX_BRICKS), and
- * the fine mesh would take long to learn that. */
-#define MAX_SIZE_PER_THICKNESS 1000
+/* The largest size (bounding-box diagonal) per thickness: the marching
+ * triangles grow as (size / thickness)^2, some 300 k at 25 and past
+ * TG_MAX_FACES beyond about 200, which the fine mesh and the grid would
+ * take long to learn. */
+#define MAX_SIZE_PER_THICKNESS 200
 
 /* Refuses a thickness too small for the surface's size, measured on a
  * coarse mesh. */
@@ -169,23 +157,19 @@ static int decimated(const tg_soup *sp, double err, tg_soup *out)
     return 0;
 }
 
-/* The boundary at distance h/2 of the field: marched, fitted and
- * decimated; the undecimated one when decimation changed the
+/* The boundary at distance h/2 of the field: marched and decimated; the
+ * undecimated one when decimation changed the
  * shells or the Euler characteristic. */
 static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats *st,
                          tg_diag *d)
 {
     tg_soup soup, dec = {0};
     tg_solid_stats raw = {0};
-    double level = h / 2, tol = FIT_SHARE * acc * h;
-    if (tg_march(f, level, &soup, d))
+    if (tg_march(f, h / 2, &soup, d))
         return NULL;
-    tg_mesh *whole = NULL, *out = NULL;
-    if (fit(f, level, tol, &soup, d))
-        goto done;
-    whole = soup_mesh(&soup, soup.tri, soup.nfaces);
+    tg_mesh *out = NULL, *whole = soup_mesh(&soup, soup.tri, soup.nfaces);
     if (!whole || !check_solid(whole, &raw)) {
-        /* marching tetrahedra and edge splits keep a closed manifold */
+        /* marching tetrahedra make a closed manifold by construction */
         tg_diag_plain(d, whole ? "internal error: the sampled boundary is not a closed "
                                  "oriented manifold" : "out of memory");
         goto done;

@@ -513,6 +513,12 @@ int tg_write_pov_solid(tg_out *o, const tg_surface *s, const tg_mesh *m,
                        const tg_thickness *th, const tg_write_options *opt,
                        tg_diag *d);
 
+/* The same include plus an offset solid (tg_solid_build, at opt's scale
+ * and thickness) as Toric_NAME_Solid. */
+int tg_write_pov_offset(tg_out *o, const tg_surface *s, const tg_mesh *m,
+                        const tg_topology *t, const tg_mesh *solid,
+                        const tg_write_options *opt, tg_diag *d);
+
 /* A complete POV-Ray scene from a template (README.md, "POV-Ray"). */
 int tg_write_scene(tg_out *o, const tg_surface *s, const tg_mesh *m,
                    const tg_topology *t, const tg_write_options *opt,

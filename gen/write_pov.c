@@ -72,7 +72,7 @@ static void put_comment(tg_out *o, const char *prefix, const char *text)
 
 /* The comment lines saying what the file holds, then the opening of the
  * include guard and the version it needs, then the plain numbers. */
-static void put_header(tg_out *o, const tg_surface *s, const tg_mesh *m,
+static void put_header(tg_out *o, const tg_surface *s, const tg_mesh *m, int offset,
                        const tg_topology *t, const tg_shell *sh,
                        const tg_write_options *opt, const char *id)
 {
@@ -105,11 +105,15 @@ static void put_header(tg_out *o, const tg_surface *s, const tg_mesh *m,
         tg_out_double(o, scale);
     }
     tg_out_str(o, ".\n");
-    if (sh) {
+    if (sh || offset) {
         tg_out_printf(o, "// %s_Solid: the printable solid of 'toricgen stl --thickness ", id);
         tg_out_double(o, opt->thickness);
-        tg_out_printf(o, "',\n// a %s shell, closed and flat-shaded, usable in CSG.\n",
-                      tg_shell_kind_name(sh->kind));
+        if (offset)
+            tg_out_str(o, "',\n// the offset solid (every point within half the thickness of the "
+                          "surface),\n// closed and flat-shaded, usable in CSG.\n");
+        else
+            tg_out_printf(o, "',\n// a %s shell, closed and flat-shaded, usable in CSG.\n",
+                          tg_shell_kind_name(sh->kind));
     }
     tg_out_printf(o, "// Included twice, it is read once (guard %s_Inc); it keeps the\n"
                      "// including scene's #version, which it restores at its end.\n"
@@ -237,11 +241,23 @@ static int put_solid(tg_buf *b, const tg_mesh *m, const tg_shell *sh,
     return 0;
 }
 
+/* The offset solid as "#declare Toric_NAME_Solid = mesh2 {...}" (its
+ * points are scaled already). */
+static void put_offset(tg_buf *b, const tg_mesh *solid, const char *id)
+{
+    tg_buf_str(b, "#declare ");
+    tg_buf_str(b, id);
+    tg_buf_str(b, "_Solid = mesh2 {\n");
+    put_vectors(b, "vertex_vectors", solid->pos, solid->nverts, 3, 1.0);
+    put_indices(b, "face_indices", solid->tri, solid->nfaces);
+    put_inside(b, 1);
+}
+
 /* The whole include: header, then inside the guard Toric_NAME_Inc (which
  * keeps the including scene's version, restored at the end) the numbers,
- * the surface and, given sh, the solid. */
+ * the surface and, given sh or offset (at most one), the solid. */
 static int write_inc(tg_out *o, const tg_surface *s, const tg_mesh *m,
-                     const tg_topology *t, const tg_shell *sh,
+                     const tg_topology *t, const tg_shell *sh, const tg_mesh *offset,
                      const tg_write_options *opt, tg_diag *d)
 {
     char id[96];
@@ -252,7 +268,7 @@ static int write_inc(tg_out *o, const tg_surface *s, const tg_mesh *m,
         return -1;
     }
     tg_pov_ident(id, sizeof id, s->name);
-    put_header(o, s, m, t, sh, opt, id);
+    put_header(o, s, m, offset != NULL, t, sh, opt, id);
     tg_buf *b = malloc(sizeof *b);
     if (!b) {
         tg_diag_plain(d, "out of memory");
@@ -261,6 +277,8 @@ static int write_inc(tg_out *o, const tg_surface *s, const tg_mesh *m,
     tg_buf_init(b, o);
     put_surface(b, m, t, opt->scale, id);
     int rc = sh ? put_solid(b, m, sh, opt, id) : 0;
+    if (offset)
+        put_offset(b, offset, id);
     tg_buf_flush(b);
     free(b);
     tg_out_printf(o, "#version %s_Inc;\n#end // %s_Inc\n", id, id);
@@ -275,7 +293,14 @@ int tg_write_pov(tg_out *o, const tg_surface *s, const tg_mesh *m,
                  const tg_topology *t, const tg_write_options *opt,
                  tg_diag *d)
 {
-    return write_inc(o, s, m, t, NULL, opt, d);
+    return write_inc(o, s, m, t, NULL, NULL, opt, d);
+}
+
+int tg_write_pov_offset(tg_out *o, const tg_surface *s, const tg_mesh *m,
+                        const tg_topology *t, const tg_mesh *solid,
+                        const tg_write_options *opt, tg_diag *d)
+{
+    return write_inc(o, s, m, t, NULL, solid, opt, d);
 }
 
 int tg_write_pov_solid(tg_out *o, const tg_surface *s, const tg_mesh *m,
@@ -285,5 +310,5 @@ int tg_write_pov_solid(tg_out *o, const tg_surface *s, const tg_mesh *m,
 {
     if (tg_check_thickness(s, sh, th, opt, d))
         return -1;
-    return write_inc(o, s, m, t, sh, opt, d);
+    return write_inc(o, s, m, t, sh, NULL, opt, d);
 }

@@ -385,7 +385,7 @@ if [ -z "${SAMPLE:-}" ]; then
             # shellcheck disable=SC2086
             counts=$("$TG" $cmd scenes/$s.toric $args --stage-counts 2>&1 >/dev/null | grep '^stages:')
             if [ "$cmd" = scad ]; then
-                [ "$counts" = "stages: parse 1 surface 1 mesh 2 adjacency 2 topology 2 shell 2 thickness 2" ]
+                [ "$counts" = "stages: parse 1 surface 1 mesh 2 adjacency 2 topology 2 shell 2 thickness 2 solid 0" ]
             else
                 [[ $counts == *" mesh 1 "* ]] && ! [[ $counts =~ \ [2-9]|\ [1-9][0-9] ]]
             fi && pass "$name" || fail "$name" "'$counts'"

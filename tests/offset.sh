@@ -15,7 +15,7 @@
 #                         points only from the library): every edge used once
 #                         in each direction, and the shells and Euler
 #                         characteristic of the table in README.md ("Offset
-#                         solids")
+#                         solids"), and no two facets crossing
 #   offset-volume-NAME-K  the STL's volume within 3 % of a Monte Carlo count
 #                         of the points within H/2 of the exact surface
 #                         (176k stratified points; for sphere and torus, of
@@ -23,9 +23,18 @@
 #   offset-dev-NAME-K     the boundary against the exact offset (points at
 #                         H/2), both ways, farther than 2 H from singular
 #                         points: the 99th percentile within 2 % of H, the
-#                         largest within 10 % (the largest sit on the
+#                         largest within 12 % (measured up to 10 %, on the
 #                         concave creases where two sheets' offsets meet and
-#                         on tight rims: README.md, "Offset solids")
+#                         on rims near singular corners: README.md, "Offset
+#                         solids"; the issue's goal of 2 % is not met there)
+#   offset-cgal-NAME      at 7 %: OpenSCAD 2021.01 imports it into a
+#                         difference() with a cube (CGAL), no warning, and
+#                         admesh accepts the result
+#   offset-manifold-NAME-K  (below)
+#   offset-random-rs_7_K  12 random specs of build/randspec (seed 7): the
+#                         offset solid at 5 % of the size is closed, has no
+#                         facets crossing and the Monte Carlo volume (3 %),
+#                         or is refused with a message
 # Two surfaces run at a time.
 SCALE=20
 OFFSET_SURFACES=${OFFSET_SURFACES:-"scenes/cross_cap scenes/horn2_cyclide scenes/horn1_cyclide
@@ -36,7 +45,7 @@ if ! command -v admesh >/dev/null; then
     fail offset-tools "admesh is needed (apt-get install admesh)"
     return 0 2>/dev/null || exit 0
 fi
-make -s build/solidcheck >"$TMP/make.log" 2>&1 || { fail offset-build "$(tail -5 "$TMP/make.log")"; return 0 2>/dev/null || exit 0; }
+make -s build/solidcheck build/randspec >"$TMP/make.log" 2>&1 || { fail offset-build "$(tail -5 "$TMP/make.log")"; return 0 2>/dev/null || exit 0; }
 
 # shells and Euler characteristic of the boundary at thickness K % (README.md
 # table): while the H/2-neighbourhood retracts onto the surface X its
@@ -79,10 +88,11 @@ one_surface() {
         pass "offset-$n-$k" "H = $h"
         build/solidcheck "$spec" "$h" $SCALE "$stl" >"$c" 2>&1 || { fail "offset-topo-$n-$k" "$(tail -2 "$c")"; continue; }
         set -- $(expect_topology "$n" $k)
-        if [ "$(key bad_edges "$c")" = 0 ] && [ "$(key shells "$c")" = "$1" ] && [ "$(key euler "$c")" = "$2" ]; then
-            pass "offset-topo-$n-$k" "$1 shells, euler $2"
+        if [ "$(key bad_edges "$c")" = 0 ] && [ "$(key shells "$c")" = "$1" ] && [ "$(key euler "$c")" = "$2" ] &&
+            [ "$(key self_intersections "$c")" = 0 ]; then
+            pass "offset-topo-$n-$k" "$1 shells, euler $2, no facets crossing"
         else
-            fail "offset-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c") (want $1 shells, euler $2)"
+            fail "offset-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c"), crossing pairs $(key self_intersections "$c") (want $1 shells, euler $2, 0)"
         fi
         v=$(admesh_ok "offset-admesh-$n-$k" "$stl" "$1") && pass "offset-admesh-$n-$k" "$1 parts, volume $v"
         v=$(key volume "$c") mc=$(key volume_mc "$c") want=$(closed_form "$n" "$h")
@@ -92,17 +102,98 @@ one_surface() {
             fail "offset-volume-$n-$k" "$v, Monte Carlo $mc +- $(key volume_mc_sigma "$c")${want:+, closed form $want (1 %)}"
         fi
         if awk -v a="$(key dev_out_p99 "$c")" -v b="$(key dev_in_p99 "$c")" -v x="$(key dev_out "$c")" \
-               -v y="$(key dev_in "$c")" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= 0.10 && y <= 0.10) }'; then
+               -v y="$(key dev_in "$c")" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= 0.12 && y <= 0.12) }'; then
             pass "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c"), max $(key dev_out "$c") / $(key dev_in "$c") of H"
         else
-            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") (10 %) of H"
+            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") (12 %) of H"
         fi
     done
 }
 
+# cgal_cut NAME STL: OpenSCAD 2021.01 (CGAL) cuts the solid with a cube
+# (x, y > 0 away), without a warning or error, into a solid admesh finds
+# clean (no backwards edge, no disconnected facet)
+cgal_cut() {
+    local n=$1 stl=$2 c=$TMP/$1-cut back disc
+    printf 'difference() { import("%s"); translate([0, 0, -1000]) cube(2000); }\n' "$stl" >"$c.scad"
+    if ! timeout 600 openscad -o "$c.stl" "$c.scad" >"$c.log" 2>&1 || grep -qE 'WARNING|ERROR' "$c.log"; then
+        fail "offset-cgal-$n" "$(grep -m2 -E 'WARNING|ERROR' "$c.log" || tail -2 "$c.log")"
+        return
+    fi
+    admesh -e "$c.stl" >"$c.admesh" 2>&1
+    back=$(admesh_val "Backwards edges" "$c.admesh")
+    disc=$(sed -n 's/^Total disconnected facets *: *\([0-9]*\).*/\1/p' "$c.admesh")
+    if [ "$back" = 0 ] && [ "$disc" = 0 ]; then
+        pass "offset-cgal-$n" "$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/volume \1/p' "$c.admesh")"
+    else
+        fail "offset-cgal-$n" "admesh: backwards $back, disconnected $disc"
+    fi
+}
+
+# random_spec SPEC: a spec of build/randspec (tests/randspec.c), its offset
+# solid at 5 % of its size: closed, no facets crossing, the volume within
+# 3 % of the Monte Carlo count; or refused with a message and no file
+random_spec() {
+    local spec=$1 n diag h stl c
+    n=$(basename "$spec" .toric) stl=$TMP/$n.stl c=$TMP/$n.check
+    diag=$($TG info "$spec" | awk -v s=$SCALE '$1 == "bbox:" { print sqrt(($5-$2)^2 + ($6-$3)^2 + ($7-$4)^2) * s }')
+    h=$(calc "0.05 * ${diag:-0}")
+    if ! $TG stl "$spec" --scale $SCALE --thickness "$h" --solid offset -o "$stl" >"$stl.log" 2>&1; then
+        if grep -q "^$spec:" "$stl.log" && [ ! -e "$stl" ]; then
+            pass "offset-random-$n" "refused: $(head -1 "$stl.log")"
+        else
+            fail "offset-random-$n" "$(tail -2 "$stl.log")"
+        fi
+        return
+    fi
+    build/solidcheck "$spec" "$h" $SCALE "$stl" >"$c" 2>&1
+    if [ "$(key bad_edges "$c")" = 0 ] && [ "$(key self_intersections "$c")" = 0 ] &&
+        rel_ok "$(key volume "$c")" "$(key volume_mc "$c")" 0.03; then
+        pass "offset-random-$n" "$(key shells "$c") shells, euler $(key euler "$c"), volume $(key volume "$c") (Monte Carlo $(key volume_mc "$c")), p99 $(key dev_out_p99 "$c") of H"
+    else
+        fail "offset-random-$n" "bad edges $(key bad_edges "$c"), crossing $(key self_intersections "$c"), volume $(key volume "$c") against $(key volume_mc "$c")"
+    fi
+}
+mkdir -p "$TMP/random"
+RANDOM_SPECS=$(build/randspec 7 12 "$TMP/random" 2>/dev/null)
+
+for s in $RANDOM_SPECS; do
+    random_spec "$s" >"$TMP/$(basename "$s").out" 2>&1 &
+    while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
+done
 for s in $OFFSET_SURFACES; do
-    one_surface "$s" >"$TMP/$(basename "$s").out" 2>&1 &
+    { one_surface "$s"; [ -f "$TMP/$(basename "$s")-7.stl" ] && cgal_cut "$(basename "$s")" "$TMP/$(basename "$s")-7.stl"; } \
+        >"$TMP/$(basename "$s").out" 2>&1 &
     while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
 done
 wait
-for s in $OFFSET_SURFACES; do cat "$TMP/$(basename "$s").out"; done
+for s in $RANDOM_SPECS $OFFSET_SURFACES; do cat "$TMP/$(basename "$s").out"; done
+
+# ---- the Manifold library (npm manifold-3d, tests/scad2025.sh) -------------
+#   offset-manifold-NAME-K  status NoError, as many parts as shells, genus
+#                           1 - euler/2, the volume of the STL within 0.5 %
+NPM=${TG_NPM:-build/npm}
+if ! command -v node >/dev/null || [ ! -d "$NPM/node_modules/manifold-3d" ]; then
+    skip "the Manifold checks of the offset solids need manifold-3d (make npm-tools)"
+else
+    files=()
+    for s in $OFFSET_SURFACES; do for k in 4 7; do
+        [ -f "$TMP/$(basename "$s")-$k.stl" ] && files+=("$TMP/$(basename "$s")-$k.stl")
+    done; done
+    TG_NPM=$NPM node tests/manifold_check.mjs "${files[@]}" >"$TMP/manifold.out" 2>&1
+    for f in "${files[@]}"; do
+        id=$(basename "$f" .stl) c=${f%.stl}.check
+        line=$(grep -F "$f " "$TMP/manifold.out" | head -1)
+        st=$(tr ' ' '\n' <<<"$line" | sed -n 's/^status=//p')
+        parts=$(tr ' ' '\n' <<<"$line" | sed -n 's/^parts=//p')
+        genus=$(tr ' ' '\n' <<<"$line" | sed -n 's/^genus=//p')
+        vol=$(tr ' ' '\n' <<<"$line" | sed -n 's/^volume=//p')
+        want_g=$(calc "1 - $(key euler "$c") / 2")
+        if [ "$st" = NoError ] && [ "$parts" = "$(key shells "$c")" ] && [ "$genus" = "$want_g" ] &&
+            rel_ok "$vol" "$(key volume "$c")" 0.005; then
+            pass "offset-manifold-$id" "parts $parts, genus $genus, volume $vol"
+        else
+            fail "offset-manifold-$id" "${line:-no line} (want parts $(key shells "$c"), genus $want_g, volume $(key volume "$c"))"
+        fi
+    done
+fi

@@ -32,7 +32,7 @@ if ! command -v povray >/dev/null; then
     fail povray-installed "povray is needed (apt-get install povray)"
     return 0 2>/dev/null || exit 0
 fi
-if ! make -s build/imgcmp build/parts/pear_lower.inc build/parts/pear_upper.inc build/solids/moebius.inc >"$TMP/povmake.log" 2>&1; then
+if ! make -s build/imgcmp build/parts/pear_lower.inc build/parts/pear_upper.inc build/solids/moebius.inc build/solids/cross_cap.inc build/solids/horn2_cyclide.inc >"$TMP/povmake.log" 2>&1; then
     fail pov-build "$(tail -5 "$TMP/povmake.log")"
     return 0 2>/dev/null || exit 0
 fi
@@ -404,15 +404,23 @@ SCENE
     render "$TMP/moebius_solid.pov" "$TMP/moebius_solid.png"
 }
 want solid_moebius_csg && bg check solid_moebius_csg moebius_solid
-# no solid, no file: the cross-cap crosses itself (as for stl --thickness)
-no_solid() {
-    rm -f "$TMP/cc_solid.inc"
-    "$TG" pov scenes/cross_cap.toric --thickness 0.01 -o "$TMP/cc_solid.inc" 2>"$TMP/cc_solid.err"
-    local rc=$?
-    cat "$TMP/cc_solid.err"
-    [ $rc = 1 ] && [ ! -e "$TMP/cc_solid.inc" ] && grep -q "no solid can be printed" "$TMP/cc_solid.err"
+# the cross-cap crosses itself: its solid is the offset solid (as for stl
+# --thickness), a closed mesh2 with inside_vector; a thickness too small
+# for its size is refused at once, and no file is written
+offset_solid() {
+    "$TG" pov scenes/cross_cap.toric --thickness 0.3 -o "$TMP/cc_solid.inc" 2>&1 &&
+        grep -q '^#declare Toric_cross_cap_Solid = mesh2' "$TMP/cc_solid.inc" &&
+        grep -q 'inside_vector' "$TMP/cc_solid.inc" && grep -q 'the offset solid' "$TMP/cc_solid.inc"
 }
-check solid_refused_without_solid no_solid
+check solid_offset_for_self_crossing offset_solid
+too_thin() {
+    rm -f "$TMP/cc_thin.inc"
+    timeout 60 "$TG" pov scenes/cross_cap.toric --thickness 0.01 -o "$TMP/cc_thin.inc" 2>"$TMP/cc_thin.err"
+    local rc=$?
+    cat "$TMP/cc_thin.err"
+    [ $rc = 1 ] && [ ! -e "$TMP/cc_thin.inc" ] && grep -q "too small for the surface's size" "$TMP/cc_thin.err"
+}
+check solid_refused_too_thin too_thin
 check solid_refused_too_thick sh -c "! $TG pov scenes/moebius.toric --thickness 1 -o $TMP/mo_thick.inc 2>/dev/null && [ ! -e $TMP/mo_thick.inc ]"
 
 # ---- include hygiene: a guard, the including scene's version restored ----

@@ -12,6 +12,10 @@
  *                                two facets (0: closed, oriented, manifold)
  *   shells, euler                connected components, V - E + F
  *   volume                       FILE's signed volume
+ *   self_intersections           pairs of facets without a common corner
+ *                                where an edge of one passes through the
+ *                                other (by the signs of exact-enough
+ *                                triple products)
  *   volume_mc, volume_mc_sigma   Monte Carlo: the share of 176k random
  *                                points of FILE's box (stratified on a
  *                                grid) whose distance to the surface is
@@ -279,6 +283,62 @@ static void stl_topology(const solid *s, long *edges, long *bad, long *shells)
     free(up);
 }
 
+/* ---- self-intersections ------------------------------------------------- */
+
+/* Whether segment pq passes through the inside of triangle abc: p and q on
+ * strictly opposite sides of its plane, and the crossing point strictly
+ * inside its three edges. */
+static int seg_through_tri(vec p, vec q, vec a, vec b, vec c)
+{
+    vec n = vcross(vsub(b, a), vsub(c, a));
+    double sp = vdot(n, vsub(p, a)), sq = vdot(n, vsub(q, a));
+    if ((sp > 0) == (sq > 0) || sp == 0 || sq == 0)
+        return 0;
+    vec x = vadd(p, vmul(vsub(q, p), sp / (sp - sq)));
+    double u = vdot(vcross(vsub(b, a), vsub(x, a)), n), v = vdot(vcross(vsub(c, b), vsub(x, b)), n),
+           w = vdot(vcross(vsub(a, c), vsub(x, c)), n);
+    return (u > 0 && v > 0 && w > 0) || (u < 0 && v < 0 && w < 0);
+}
+
+static int tris_cross(const solid *s, uint32_t f, uint32_t g)
+{
+    const uint32_t *a = &s->t[3 * f], *b = &s->t[3 * g];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (a[i] == b[j])
+                return 0;
+    for (int k = 0; k < 3; k++) {
+        if (seg_through_tri(s->v[a[k]], s->v[a[(k + 1) % 3]], s->v[b[0]], s->v[b[1]], s->v[b[2]]) ||
+            seg_through_tri(s->v[b[k]], s->v[b[(k + 1) % 3]], s->v[a[0]], s->v[a[1]], s->v[a[2]]))
+            return 1;
+    }
+    return 0;
+}
+
+/* Pairs of facets that cross, found through the cells of g (a grid of s's
+ * own facets): each pair is tested in the cell of its first common corner
+ * of bounding boxes only once (the lower cell wins). */
+static long self_intersections(const solid *s, const tgrid *g)
+{
+    long n = 0;
+    long ncell = (long)g->n[0] * g->n[1] * g->n[2];
+    for (long c = 0; c < ncell; c++)
+        for (uint32_t i = g->start[c]; i < g->start[c + 1]; i++)
+            for (uint32_t j = i + 1; j < g->start[c + 1]; j++) {
+                uint32_t f = g->list[i], h = g->list[j];
+                if (tris_cross(s, f, h)) {
+                    /* count a pair in the lowest cell both share */
+                    const uint32_t *a = &s->t[3 * f], *b = &s->t[3 * h];
+                    vec lo = vmax(vmin(s->v[a[0]], vmin(s->v[a[1]], s->v[a[2]])),
+                                  vmin(s->v[b[0]], vmin(s->v[b[1]], s->v[b[2]])));
+                    int l[3], hh[3];
+                    cell_range(g, lo, lo, l, hh);
+                    n += cell_of(g, l[0], l[1], l[2]) == c;
+                }
+            }
+    return n;
+}
+
 /* ---- main ---------------------------------------------------------------- */
 
 static uint64_t rng = 0x2545f4914f6cdd1dULL;
@@ -392,6 +452,7 @@ int main(int argc, char **argv)
 
     tgrid bnd;
     tgrid_build(&bnd, s.v, s.nv, s.t, s.nf, h / 4);
+    printf("self_intersections: %ld\n", self_intersections(&s, &bnd));
     ndev = 0;
     step = m->nverts / 12000 + 1;
     for (uint32_t i = 0; i < m->nverts; i += step) {
