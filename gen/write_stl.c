@@ -82,12 +82,12 @@ static int finish(tg_out *o, tg_diag *d)
     return -1;
 }
 
-int tg_write_stl_surface(tg_out *o, const tg_surface *s, const tg_mesh *m,
-                         const tg_topology *t, double scale, tg_diag *d)
+/* The faces of m as they are, at scale, after a header saying what they
+ * are. */
+static int put_mesh(tg_out *o, const tg_surface *s, const tg_mesh *m, double scale,
+                    const char *what, tg_diag *d)
 {
-    if (check_scale(scale, d))
-        return -1;
-    put_header(o, s, m->nfaces, t->closed ? "closed surface" : "open surface (not a solid)");
+    put_header(o, s, m->nfaces, what);
     tg_buf *b = malloc(sizeof *b);
     if (!b) {
         tg_diag_plain(d, "out of memory");
@@ -106,29 +106,21 @@ int tg_write_stl_surface(tg_out *o, const tg_surface *s, const tg_mesh *m,
     return finish(o, d);
 }
 
+int tg_write_stl_surface(tg_out *o, const tg_surface *s, const tg_mesh *m,
+                         const tg_topology *t, double scale, tg_diag *d)
+{
+    if (check_scale(scale, d))
+        return -1;
+    return put_mesh(o, s, m, scale, t->closed ? "closed surface" : "open surface (not a solid)", d);
+}
+
 int tg_write_stl_offset(tg_out *o, const tg_surface *s, const tg_mesh *solid,
                         double thickness, tg_diag *d)
 {
     char h[32], what[64];
     tg_fmt_double(h, thickness);
     snprintf(what, sizeof what, "offset solid, thickness %s", h);
-    put_header(o, s, solid->nfaces, what);
-    tg_buf *b = malloc(sizeof *b);
-    if (!b) {
-        tg_diag_plain(d, "out of memory");
-        return -1;
-    }
-    tg_buf_init(b, o);
-    for (uint32_t f = 0; f < solid->nfaces; f++) {
-        double p[9];
-        for (size_t k = 0; k < 3; k++)
-            memcpy(&p[3 * k], &solid->pos[3 * (size_t)solid->tri[3 * (size_t)f + k]],
-                   3 * sizeof *p);
-        put_facet(b, p);
-    }
-    tg_buf_flush(b);
-    free(b);
-    return finish(o, d);
+    return put_mesh(o, s, solid, 1, what, d);
 }
 
 /* Rejects a display-only shell, and a thickness outside the safe range
