@@ -143,7 +143,8 @@ int tg_check_thickness(const tg_surface *s, const tg_shell *sh, const tg_thickne
     if (!isfinite(h) || h < 0 || (h == 0 && kind != TG_SHELL_HOLLOW) || !(h < lim)) {
         tg_diag_plain(d, "--thickness %s is outside the safe range %s thickness < %s "
                          "for --scale %s (%s surface: the offset may not reach the "
-                         "smallest radius of curvature on its side)",
+                         "smallest radius of curvature on its side; --solid offset makes "
+                         "the solid of every point within thickness/2 instead)",
                       a, kind == TG_SHELL_HOLLOW ? "0 <=" : "0 <", b, c,
                       tg_shell_kind_name(kind));
         return -1;
