@@ -252,12 +252,13 @@ static void coarse_free(coarse_level *c)
     tg_mesh_free(c->mesh);
 }
 
-/* Meshes the surface at TG_SCAD_COARSE_TOLERANCE; the shell must be of the
+/* Meshes the surface with mo and builds the shell, which must be of the
  * fine one's kind (the topology is the surface's, not the mesh's). */
-static int coarse_build(const tg_job *job, tg_shell_kind kind, coarse_level *c, tg_diag *d)
+static int coarse_try(const tg_job *job, const tg_mesh_options *mo, tg_shell_kind kind,
+                      coarse_level *c, tg_diag *d)
 {
-    tg_mesh_options mo = {.tolerance = TG_SCAD_COARSE_TOLERANCE};
-    c->mesh = tg_mesh_build(&job->surf, &mo, d);
+    memset(c, 0, sizeof *c);
+    c->mesh = tg_mesh_build(&job->surf, mo, d);
     if (!c->mesh)
         return -1;
     c->adj = tg_adjacency_build(c->mesh);
@@ -269,11 +270,52 @@ static int coarse_build(const tg_job *job, tg_shell_kind kind, coarse_level *c, 
         return -1;
     c->have_shell = 1;
     if (c->shell.kind != kind) {
-        tg_diag_plain(d, "the coarse mesh (chord error %g) makes a %s shell, the mesh a %s one",
-                      TG_SCAD_COARSE_TOLERANCE, tg_shell_kind_name(c->shell.kind),
-                      tg_shell_kind_name(kind));
+        tg_diag_plain(d, "the coarse mesh makes a %s shell, the mesh a %s one",
+                      tg_shell_kind_name(c->shell.kind), tg_shell_kind_name(kind));
         return -1;
     }
+    return 0;
+}
+
+/* The coarse level: the mesh at TG_SCAD_COARSE_TOLERANCE, or when its
+ * shell has more than TG_SCAD_COARSE_FACES faces (BOSL2's vnf_validate is
+ * quadratic in them) a uniform grid of the spec's ratio whose shell has no
+ * more, about the finest. */
+/* Replaces *c by the uniform grid of n segments (the spec's ratio) when
+ * its shell has at most TG_SCAD_COARSE_FACES faces; returns those faces,
+ * or 0 when it could not be built. */
+static uint32_t coarse_grid(const tg_job *job, int n, tg_shell_kind kind, coarse_level *c)
+{
+    coarse_level u;
+    tg_mesh_options uo = {.res = {n, 0}};
+    tg_diag ud = {0};
+    uint32_t faces = 0;
+    if (coarse_try(job, &uo, kind, &u, &ud) == 0)
+        faces = u.shell.nfaces;
+    if (faces && faces <= TG_SCAD_COARSE_FACES) {
+        coarse_free(c);
+        *c = u;
+    } else {
+        coarse_free(&u);
+    }
+    return faces;
+}
+
+static int coarse_build(const tg_job *job, tg_shell_kind kind, coarse_level *c, tg_diag *d)
+{
+    tg_mesh_options mo = {.tolerance = TG_SCAD_COARSE_TOLERANCE};
+    int rc = coarse_try(job, &mo, kind, c, d);
+    if (rc == 0 && c->shell.nfaces > TG_SCAD_COARSE_FACES) {
+        /* faces grow about as n^2: a probe at 8 segments, then the n that
+         * should reach the cap, one less while it is over */
+        uint32_t probe = coarse_grid(job, 8, kind, c);
+        int n = probe ? (int)(8 * sqrt((double)TG_SCAD_COARSE_FACES / probe)) : 0;
+        n = n > 16 ? 16 : n;
+        while (n >= 3 && n != 8 && coarse_grid(job, n, kind, c) > TG_SCAD_COARSE_FACES)
+            n--;
+    }
+    if (rc)
+        return -1;
     return tg_thickness_limits(&job->surf, c->mesh, &c->topo, &c->shell, &c->th);
 }
 

@@ -482,13 +482,17 @@ int tg_write_info(tg_out *o, const tg_surface *s, const tg_mesh *m,
 
 /* A coarse mesh of the same surface, its shell and limits: the coarse
  * level of detail of an OpenSCAD library (tg_job_write builds it at chord
- * error TG_SCAD_COARSE_TOLERANCE of the size). */
+ * error TG_SCAD_COARSE_TOLERANCE of the size, at most TG_SCAD_COARSE_FACES
+ * shell faces). */
 typedef struct {
     const tg_mesh *mesh;
     const tg_shell *shell;
     const tg_thickness *th;
 } tg_scad_coarse;
 #define TG_SCAD_COARSE_TOLERANCE 1e-2
+/* ... or, when its shell has more faces than this, the finest uniform grid
+ * whose shell has no more (BOSL2's vnf_validate: about 17 s at 400). */
+#define TG_SCAD_COARSE_FACES 400
 
 /* OpenSCAD library: module toric_NAME(scale, thickness[, drain]), function
  * toric_NAME_vnf (BOSL2 VNF), toric_NAME_max_thickness; with coarse (may

@@ -373,8 +373,9 @@ if [ -z "${SAMPLE:-}" ]; then
         fail readme_example "$out"
     fi
     # every command runs each stage at most once (toricgen --stage-counts);
-    # scad exactly twice from the mesh on: the fine and the coarse level of
-    # detail, each meshed, shelled and measured once
+    # scad measures twice (the fine and the coarse level of detail) and
+    # meshes the coarse level once, or up to three times when it must fall
+    # back to a uniform grid of at most 400 faces (job.c, coarse_build)
     for c in "info|info" "obj|mesh -o $TMP/s.obj" "mesh_stl|mesh -o $TMP/s.stl" \
              "scad|scad -o $TMP/s.scad" "stl|stl -o $TMP/s.stl" \
              "stl_solid|stl --thickness 0.05 -o $TMP/s.stl" "pov|pov -o $TMP/s.inc" \
@@ -385,7 +386,9 @@ if [ -z "${SAMPLE:-}" ]; then
             # shellcheck disable=SC2086
             counts=$("$TG" $cmd scenes/$s.toric $args --stage-counts 2>&1 >/dev/null | grep '^stages:')
             if [ "$cmd" = scad ]; then
-                [ "$counts" = "stages: parse 1 surface 1 mesh 2 adjacency 2 topology 2 shell 2 thickness 2 solid 0" ]
+                [[ $counts =~ ^stages:\ parse\ 1\ surface\ 1\ mesh\ ([2-4])\ adjacency\ ([2-4])\ topology\ ([2-4])\ shell\ ([2-4])\ thickness\ 2\ solid\ 0$ ]] &&
+                    [ "${BASH_REMATCH[1]}" = "${BASH_REMATCH[4]}" ] && [ "${BASH_REMATCH[2]}" = "${BASH_REMATCH[3]}" ] &&
+                    [ "${BASH_REMATCH[1]}" = "${BASH_REMATCH[2]}" ]
             else
                 [[ $counts == *" mesh 1 "* ]] && ! [[ $counts =~ \ [2-9]|\ [1-9][0-9] ]]
             fi && pass "$name" || fail "$name" "'$counts'"

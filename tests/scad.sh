@@ -260,12 +260,13 @@ else
 fi
 # ---- the coarse level of detail ---------------------------------------------
 # toric_NAME_coarse_vnf: the face count the header announces and few of them
-# (< 2000); closed and consistently oriented by a quadratic check in
+# (<= 400); closed and consistently oriented by a quadratic check in
 # OpenSCAD itself (every directed edge has one reverse, the kind of work
 # BOSL2's vnf_validate does: the time is reported); the coarse module
-# renders to a clean solid whose volume is the reference's within 6 % (the
-# mesh is within 1e-2 of the size of the surface, and both walls of a
-# hollow shell lie inside theirs: about 5 % less volume for the sphere)
+# renders to a clean solid whose volume is the reference's within 12 % (at
+# most 400 faces, TG_SCAD_COARSE_FACES: a 7 x 14 grid for the sphere, and
+# both walls of a hollow shell lie inside theirs: 8 % less for the sphere,
+# 10 % for the pear)
 for n in sphere pear moebius; do
     [ -f "$TMP/$n.info" ] || continue
     H=$(printf '%.4g' "$(calc "0.3 * $SCALE * $(key max_thickness "$TMP/$n.info")")")
@@ -279,7 +280,7 @@ for n in sphere pear moebius; do
     openscad -o "$TMP/coarse-$n.csg" "$TMP/coarse-$n.scad" >"$TMP/coarse-$n.log" 2>&1
     t1=${EPOCHREALTIME/[.,]/}
     read -r nf nbad < <(sed -n 's/^ECHO: "coarse \(.*\)"$/\1/p' "$TMP/coarse-$n.log")
-    if [ -n "$nf" ] && [ "$nf" = "$announced" ] && [ "$nf" -lt 2000 ] && [ "$nbad" = 0 ]; then
+    if [ -n "$nf" ] && [ "$nf" = "$announced" ] && [ "$nf" -le 400 ] && [ "$nbad" = 0 ]; then
         pass "scad-coarse-edges-$n" "$nf faces, quadratic edge check $(calc "($t1 - $t0) / 1e6") s"
     else
         fail "scad-coarse-edges-$n" "faces $nf (header $announced), edges without one reverse $nbad; $(grep -m2 -E 'ERROR|WARNING' "$TMP/coarse-$n.log")"
@@ -288,8 +289,8 @@ for n in sphere pear moebius; do
     openscad_ok "scad-coarse-solid-$n" "$TMP/coarse-$n-solid.scad" "$TMP/coarse-$n.stl" &&
         vol=$(admesh_ok "scad-coarse-solid-$n" "$TMP/coarse-$n.stl" "$parts") || continue
     want=$(reference_volume "$n" "$(key shell "$TMP/$n.info")" "$SCALE" "$H")
-    rel_ok "$vol" "$want" 0.06 && pass "scad-coarse-solid-$n" "volume $vol, reference $want, error $(calc "$vol / $want - 1")" ||
-        fail "scad-coarse-solid-$n" "volume $vol, reference $want (tolerance 6 %)"
+    rel_ok "$vol" "$want" 0.12 && pass "scad-coarse-solid-$n" "volume $vol, reference $want, error $(calc "$vol / $want - 1")" ||
+        fail "scad-coarse-solid-$n" "volume $vol, reference $want (tolerance 12 %)"
 done
 
 if $TG stl scenes/pear.toric --scale 20 --thickness 3 -o "$TMP/bad.stl" 2>"$TMP/bad.err" || [ -e "$TMP/bad.stl" ] ||
