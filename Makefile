@@ -268,6 +268,7 @@ SOLID_THICKNESS_moebius = 0.1
 # solids are offset solids (every point within H/2), at about 4 % of size.
 SOLID_THICKNESS_cross_cap = 0.16
 SOLID_THICKNESS_horn2_cyclide = 0.8
+SOLID_NAMES = moebius cross_cap horn2_cyclide
 build/stamp/solids/%.inc: scenes/%.toric build/toricgen
 	$(call generate,pov --thickness $(SOLID_THICKNESS_$*),$<,build/solids/$*.inc)
 build/solids/%.inc: build/stamp/solids/%.inc
@@ -293,8 +294,7 @@ gallery: $(GALLERY_PNG) $(POLYGON_PNG) gallery/index.png
             $(patsubst %,build/stamp/gallery/%.pov,$(NAMES)) $(LIB_SCAD:%=build/stamp/%) \
             $(LIB_INC:%=build/stamp/%) build/stamp/parts/pear_lower.inc build/stamp/parts/pear_upper.inc \
             $(POLYGON_PNG:gallery/%=build/stamp/gallery/%) build/stamp/gallery/fig1.png \
-            build/stamp/solids/moebius.inc build/stamp/solids/cross_cap.inc \
-            build/stamp/solids/horn2_cyclide.inc
+            $(SOLID_NAMES:%=build/stamp/solids/%.inc) $(SOLID_NAMES:%=build/solids/%.inc)
 
 # ---- make install -----------------------------------------------------------
 # The usual places under PREFIX (DESTDIR for staged installs):
