@@ -188,8 +188,8 @@ const tg_mesh *tg_job_offset_solid(tg_job *job, const tg_write_options *opt,
                            .scale = opt->scale};
     if (job->offset && (job->offset_opt.thickness != so.thickness ||
                         job->offset_opt.scale != so.scale)) {
-        tg_diag_plain(d, "internal error: one job, two offset solids");
-        return NULL;
+        tg_mesh_free(job->offset);      /* another thickness: the last one is kept */
+        job->offset = NULL;
     }
     if (!job->offset) {
         job->offset = tg_solid_build(&job->surf, &so, &job->offset_stats, d);

@@ -574,8 +574,9 @@ const tg_shell *tg_job_shell(tg_job *job, tg_diag *d);
 const tg_thickness *tg_job_thickness(tg_job *job, tg_diag *d);
 
 /* The offset solid at opt's thickness and scale (tg_solid_build), built on
- * first use; *stats (stats may be NULL) its shell counts.  NULL with d
- * set when it cannot be built, or when asked again at another thickness. */
+ * first use (asked at another thickness or scale, it is built again and
+ * the one returned before is freed); *stats (stats may be NULL) its shell
+ * counts.  NULL with d set when it cannot be built. */
 const tg_mesh *tg_job_offset_solid(tg_job *job, const tg_write_options *opt,
                                    const tg_solid_stats **stats, tg_diag *d);
 
