@@ -1,6 +1,7 @@
 /* solid.c - the offset solid of any surface: a fine mesh of it, its
  * distance field, marching tetrahedra at half the thickness, and
  * simplification (toricgen.h, "offset solids"). */
+#include "crossing.h"
 #include "decimate.h"
 #include "bigmem.h"
 #include "diag.h"
@@ -157,9 +158,24 @@ static int decimated(const tg_soup *sp, double err, tg_soup *out)
     return 0;
 }
 
+/* Crossing faces of m with its points as STL writes them (float32, whose
+ * rounding can matter where two sheets nearly touch); 1 when memory runs
+ * out, so that the caller stays on the safe side. */
+static uint64_t crossings_as_written(const tg_mesh *m, double cell)
+{
+    double *p = malloc(3 * ((size_t)m->nverts + 1) * sizeof *p);
+    if (!p)
+        return 1;
+    for (size_t i = 0; i < 3 * (size_t)m->nverts; i++)
+        p[i] = (float)m->pos[i];
+    uint64_t n = tg_count_crossings(p, m->tri, m->nfaces, cell, 1);
+    free(p);
+    return n;
+}
+
 /* The boundary at distance h/2 of the field: marched and decimated; the
- * undecimated one when decimation changed the
- * shells or the Euler characteristic. */
+ * undecimated one when decimation changed the shells or the Euler
+ * characteristic or made faces cross. */
 static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats *st,
                          tg_diag *d)
 {
@@ -178,7 +194,11 @@ static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats
     *st = raw;
     if (decimated(&soup, SIMPLIFY_SHARE * acc * h, &dec) == 0)
         out = soup_mesh(&dec, dec.tri, dec.nfaces);
-    if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler) {
+    /* a collapse can bring a face through a nearby sheet (a thin wall where
+     * a cavity nearly closes): then the marching result, embedded by
+     * construction, is kept */
+    if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler &&
+        crossings_as_written(out, h) == 0) {
         st->triangles_sampled = raw.triangles_sampled;
     } else {
         tg_mesh_free(out);

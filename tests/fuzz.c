@@ -225,7 +225,7 @@ static void write_one(tg_job *job, tg_format format, const tg_write_options *wo)
     tg_membuf_free(&b);
 }
 
-/* Every writer: STL plain and as a solid at half and twice the limit,
+/* Every writer: STL plain and as a shell at half and twice the limit,
  * SCAD also at scale 25 with a thickness; a refusal must say why. */
 static void write_all(tg_job *job)
 {
@@ -240,6 +240,9 @@ static void write_all(tg_job *job)
     const tg_thickness *th = tg_job_thickness(job, &d);
     double limit = th && isfinite(th->limit) && th->limit > 0 ? th->limit : 0.1;
     wo.has_thickness = 1;
+    /* the shells only: an offset solid takes seconds (tests/offset.sh
+     * checks those on random specs) */
+    wo.solid = TG_SOLID_SHELL;
     wo.thickness = 0.5 * limit;
     write_one(job, TG_FORMAT_STL, &wo);
     wo.thickness = 2 * limit;

@@ -385,10 +385,14 @@ TEST(job_runs_each_stage_once)
         tg_membuf_free(&b);
         tg_job_free(job);
         tg_stage_counts(after);
-        unsigned long levels = formats[f] == TG_FORMAT_SCAD ? 2 : 1;
+        /* scad: the fine and the coarse level, whose mesh may take up to
+         * three tries to fit in TG_SCAD_COARSE_FACES; each measured once */
+        int scad = formats[f] == TG_FORMAT_SCAD;
+        unsigned long meshes = after[TG_STAGE_MESH] - before[TG_STAGE_MESH];
         for (int s = 0; s < TG_STAGE_COUNT; s++)
-            CHECK(after[s] - before[s] <= (s >= TG_STAGE_MESH ? levels : 1));
-        CHECK(after[TG_STAGE_MESH] - before[TG_STAGE_MESH] == levels);
+            CHECK(after[s] - before[s] <= (s == TG_STAGE_THICKNESS && scad ? 2
+                                           : s >= TG_STAGE_MESH && s != TG_STAGE_SOLID ? meshes : 1));
+        CHECK(scad ? meshes >= 2 && meshes <= 4 : meshes == 1);
     }
 }
 
