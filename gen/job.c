@@ -418,6 +418,10 @@ int tg_job_write(tg_job *job, tg_format format, const tg_write_options *options,
     case TG_FORMAT_STL:
         return write_stl(job, opt, o, d);
     case TG_FORMAT_SCAD:
+        if (opt->solid == TG_SOLID_OFFSET) {
+            const tg_mesh *so = tg_job_offset_solid(job, opt, NULL, d);
+            return so ? tg_write_scad_offset(o, &job->surf, so, opt, d) : -1;
+        }
         return write_scad(job, opt, o, d);
     case TG_FORMAT_POV:
         return opt->has_thickness ? write_pov_solid(job, opt, o, d)

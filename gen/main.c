@@ -48,7 +48,8 @@ static const char usage[] =
     "  --solid auto|shell|offset  stl, pov --thickness: the shell offset along the\n"
     "                     normals, or every point within H/2 of the surface (any\n"
     "                     surface: self-crossing, singular); auto (default): the\n"
-    "                     shell where it is valid, else the offset solid\n"
+    "                     shell where it is valid, else the offset solid; scad\n"
+    "                     --solid offset: a library of that solid at H and --scale\n"
     "  --scale S          multiply the paper's coordinates by S (default 1)\n"
     "  --template NAME    scene template (default studio)\n"
     "  --templates DIR    directory of scene templates (default: $TORICGEN_TEMPLATES,\n"
@@ -86,7 +87,7 @@ static const struct {
 } commands[] = {
     {"info", TG_FORMAT_INFO, 1, 0, OPT_OUT | OPT_MESHING | OPT_SCALE},
     {"mesh", TG_FORMAT_OBJ, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE},
-    {"scad", TG_FORMAT_SCAD, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK},
+    {"scad", TG_FORMAT_SCAD, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
     {"stl", TG_FORMAT_STL, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
     {"pov", TG_FORMAT_POV, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
     {"scene", TG_FORMAT_SCENE, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_TEMPLATE | OPT_TEMPLATES},

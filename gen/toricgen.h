@@ -502,6 +502,12 @@ int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
                   const tg_thickness *th, const tg_scad_coarse *coarse,
                   const tg_write_options *opt, tg_diag *d);
 
+/* OpenSCAD library of an offset solid (tg_solid_build at opt's thickness
+ * and scale): module toric_NAME_offset(), function toric_NAME_offset_vnf()
+ * and the constants toric_NAME_offset_thickness and _scale. */
+int tg_write_scad_offset(tg_out *o, const tg_surface *s, const tg_mesh *solid,
+                         const tg_write_options *opt, tg_diag *d);
+
 /* POV-Ray include: #declare Toric_NAME = mesh2 { ... }, inside the guard
  * #ifndef (Toric_NAME_Inc) (read once; the including scene's #version is
  * kept in Toric_NAME_Inc and restored at the end). */
@@ -587,7 +593,7 @@ typedef enum {
                                the solid a closed surface bounds; refused for
                                surfaces that bound none */
     TG_FORMAT_STL_MESH,     /* the mesh triangles as they are, as binary STL */
-    TG_FORMAT_SCAD,
+    TG_FORMAT_SCAD,         /* with solid TG_SOLID_OFFSET: tg_write_scad_offset */
     TG_FORMAT_POV,          /* the include; with has_thickness also the solid
                                of TG_FORMAT_STL as Toric_NAME_Solid, refused
                                where that is */

@@ -120,14 +120,15 @@ static void put_vectors(tg_buf *b, const char *id, const char *what,
     tg_buf_str(b, "];\n");
 }
 
-/* Faces lo .. hi of the shell, reversed to OpenSCAD's clockwise order;
- * mod (nonzero) folds point indices into 0 .. mod-1. */
+/* Faces lo .. hi of tri (3 per face, counter-clockwise from outside),
+ * reversed to OpenSCAD's clockwise order; mod (nonzero) folds point
+ * indices into 0 .. mod-1. */
 static void put_faces(tg_buf *b, const char *id, const char *what,
-                      const tg_shell *sh, uint32_t lo, uint32_t hi, uint32_t mod)
+                      const uint32_t *tri, uint32_t lo, uint32_t hi, uint32_t mod)
 {
     put_function(b, id, what);
     for (uint32_t f = lo; f < hi; f++) {
-        const uint32_t *t = &sh->tri[3 * (size_t)f];
+        const uint32_t *t = &tri[3 * (size_t)f];
         uint32_t i = t[0], j = t[2], k = t[1];
         if (mod)
             i %= mod, j %= mod, k %= mod;
@@ -424,12 +425,12 @@ static void put_data(tg_buf *b, const char *id, const tg_mesh *m, const tg_shell
     put_normals(b, id, sh);
     if (sh->kind == TG_SHELL_HOLLOW) {
         put_drain_site(b, id, m, sh);
-        put_faces(b, id, "faces_outer", sh, 0, sh->nsurf, 0);
-        put_faces(b, id, "faces_inner", sh, sh->nsurf, sh->nsheet, 0);
+        put_faces(b, id, "faces_outer", sh->tri, 0, sh->nsurf, 0);
+        put_faces(b, id, "faces_inner", sh->tri, sh->nsurf, sh->nsheet, 0);
     } else {
         if (sh->kind == TG_SHELL_DISPLAY)
-            put_faces(b, id, "faces_surface", sh, 0, sh->nsurf, sh->nverts);
-        put_faces(b, id, "faces", sh, 0, sh->nfaces, 0);
+            put_faces(b, id, "faces_surface", sh->tri, 0, sh->nsurf, sh->nverts);
+        put_faces(b, id, "faces", sh->tri, 0, sh->nfaces, 0);
     }
 }
 
@@ -484,6 +485,47 @@ int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
     tg_buf_flush(b);
     if (coarse)
         put_coarse(o, b, id, coarse, sc, h);
+    free(b);
+    if (o->failed) {
+        tg_diag_plain(d, "scad: write failed");
+        return -1;
+    }
+    return 0;
+}
+
+int tg_write_scad_offset(tg_out *o, const tg_surface *s, const tg_mesh *solid,
+                         const tg_write_options *opt, tg_diag *d)
+{
+    char id[TG_NAME_LEN];
+    tg_ident(id, sizeof id, "", s->name);
+    tg_out_str(o, "// toricgen: ");
+    put_plain(o, s->title[0] ? s->title : s->name);
+    tg_out_str(o, "\n// The offset solid: every point within half the thickness of the surface\n"
+                  "// (round rims, filled singular points, one body where sheets cross), made\n"
+                  "// by 'toricgen scad --solid offset' at the thickness and scale below, in mm.\n"
+                  "// A closed 2-manifold for difference(), slicers and BOSL2; to change the\n"
+                  "// thickness or scale, run toricgen again (README.md, \"Offset solids\").\n//\n");
+    tg_out_printf(o, "//   toric_%s_offset();                // the solid, %u faces\n"
+                     "//   vnf = toric_%s_offset_vnf();      // [points, faces], BOSL2's VNF\n\n",
+                  id, solid->nfaces, id);
+    tg_out_printf(o, "toric_%s_offset_thickness = ", id);
+    tg_out_double(o, opt->thickness);
+    tg_out_printf(o, ";\ntoric_%s_offset_scale = ", id);
+    tg_out_double(o, opt->scale);
+    tg_out_printf(o, ";\n\nfunction toric_%s_offset_vnf() = [_toric_%s_offset_points(), "
+                     "_toric_%s_offset_faces()];\n\nmodule toric_%s_offset() polyhedron("
+                     "points = _toric_%s_offset_points(), faces = _toric_%s_offset_faces(), "
+                     "convexity = 10);\n",
+                  id, id, id, id, id, id);
+    tg_buf *b = malloc(sizeof *b);
+    if (!b) {
+        tg_diag_plain(d, "out of memory");
+        return -1;
+    }
+    tg_buf_init(b, o);
+    put_vectors(b, id, "offset_points", solid->pos, solid->nverts);
+    put_faces(b, id, "offset_faces", solid->tri, 0, solid->nfaces, 0);
+    tg_buf_flush(b);
     free(b);
     if (o->failed) {
         tg_diag_plain(d, "scad: write failed");

@@ -30,6 +30,9 @@
 #   offset-cgal-NAME      at 7 %: OpenSCAD 2021.01 imports it into a
 #                         difference() with a cube (CGAL), no warning, and
 #                         admesh accepts the result
+#   offset-scad-NAME      cross-cap and 2-horn cyclide: the OpenSCAD library of
+#                         the offset solid (scad --solid offset) renders in a
+#                         difference() like the STL's cut
 #   offset-manifold-NAME-K  (below)
 #   offset-random-rs_7_K  12 random specs of build/randspec (seed 7): the
 #                         offset solid at 5 % of the size is closed, has no
@@ -130,6 +133,33 @@ cgal_cut() {
     fi
 }
 
+# scad_offset NAME: 'toricgen scad --solid offset' at 7 %: OpenSCAD 2021.01
+# renders toric_NAME_offset() inside a difference() with a cube, without a
+# warning, into a solid admesh finds clean, as large as the same cut of the
+# STL of tests above (cgal_cut) to 0.5 %
+scad_offset() {
+    local n=$1 spec=scenes/$1.toric c=$TMP/$1-scad h v w
+    h=$(sed -n 's/^ok offset-'"$n"'-7 .*H = //p' "$TMP/$n.out")
+    [ -n "$h" ] || { fail "offset-scad-$n" "no thickness from offset-$n-7"; return; }
+    if ! $TG scad "$spec" --scale $SCALE --thickness "$h" --solid offset -o "$c.lib.scad" >"$c.log" 2>&1; then
+        fail "offset-scad-$n" "$(tail -2 "$c.log")"
+        return
+    fi
+    printf 'use <%s>\ndifference() { toric_%s_offset(); translate([0, 0, -1000]) cube(2000); }\n' "$c.lib.scad" "$n" >"$c.scad"
+    if ! timeout 600 openscad -o "$c.stl" "$c.scad" >"$c.olog" 2>&1 || grep -qE 'WARNING|ERROR' "$c.olog"; then
+        fail "offset-scad-$n" "$(grep -m2 -E 'WARNING|ERROR' "$c.olog" || tail -2 "$c.olog")"
+        return
+    fi
+    admesh -e "$c.stl" >"$c.admesh" 2>&1
+    v=$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/\1/p' "$c.admesh")
+    w=$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/\1/p' "$TMP/$n-cut.admesh")
+    if [ "$(admesh_val "Backwards edges" "$c.admesh")" = 0 ] && [ -n "$w" ] && rel_ok "$v" "$w" 0.005; then
+        pass "offset-scad-$n" "H = $h, cut volume $v (the STL's cut: $w)"
+    else
+        fail "offset-scad-$n" "cut volume ${v:-?} against the STL's ${w:-?}; $(grep -E 'Backwards' "$c.admesh")"
+    fi
+}
+
 # random_spec SPEC: a spec of build/randspec (tests/randspec.c), its offset
 # solid at 5 % of its size: closed, no facets crossing, the volume within
 # 3 % of the Monte Carlo count; or refused with a message and no file
@@ -168,6 +198,9 @@ for s in $OFFSET_SURFACES; do
 done
 wait
 for s in $RANDOM_SPECS $OFFSET_SURFACES; do cat "$TMP/$(basename "$s").out"; done
+for n in cross_cap horn2_cyclide; do
+    case " $OFFSET_SURFACES " in *"/$n "*|*"/$n"$'\n'*) scad_offset "$n" ;; esac
+done
 
 # ---- the Manifold library (npm manifold-3d, tests/scad2025.sh) -------------
 #   offset-manifold-NAME-K  status NoError, as many parts as shells, genus
