@@ -513,6 +513,12 @@ TEST(empty_input_every_entry_point)
     memset(&d, 0, sizeof d);
     CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "too small"));
     CHECK(tg_decimate(NULL, 0, NULL, 0, 1) == 0);
+    size_t before = b.len;
+    CHECK(!tg_write_stl_offset(&o, s, &empty, 1, &d) && b.len == before + 84);
+    wo.thickness = 1;
+    before = b.len;     /* the STL header holds zero bytes: search after it */
+    CHECK(!tg_write_scad_offset(&o, s, &empty, &wo, &d) &&
+          strstr(b.data + before, "module toric_sphere_offset()"));
     tg_membuf_free(&b);
     tg_job_free(job);
     tg_spec_free(&sp);
