@@ -73,14 +73,17 @@ static void face_box(const double *pos, const uint32_t *t, double lo[3], double 
     }
 }
 
-static uint64_t cell_key(const double x[3], const double origin[3], double cell)
+/* Grid cell (x, y, z), 21 bits each, as one key. */
+static uint64_t pack(int64_t x, int64_t y, int64_t z)
 {
-    uint64_t key = 0;
-    for (int k = 2; k >= 0; k--)
-        key = key << 21 | (uint64_t)floor((x[k] - origin[k]) / cell);
-    return key;
+    return (uint64_t)z << 42 | (uint64_t)y << 21 | (uint64_t)x;
 }
 
+static uint64_t cell_key(const double x[3], const double origin[3], double cell)
+{
+    return pack((int64_t)floor((x[0] - origin[0]) / cell), (int64_t)floor((x[1] - origin[1]) / cell),
+                (int64_t)floor((x[2] - origin[2]) / cell));
+}
 
 uint64_t tg_count_crossings(const double *pos, const uint32_t *tri, uint32_t nfaces, double cell,
                             uint64_t stop)
@@ -126,7 +129,7 @@ uint64_t tg_count_crossings(const double *pos, const uint32_t *tri, uint32_t nfa
                         b = nb;
                         cap *= 2;
                     }
-                    b[n++] = (binned){(uint64_t)z << 42 | (uint64_t)y << 21 | (uint64_t)x, f};
+                    b[n++] = (binned){pack(x, y, z), f};
                 }
     }
     qsort(b, n, sizeof *b, by_cell);

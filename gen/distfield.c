@@ -232,8 +232,12 @@ void tg_field_free(tg_field *f)
     memset(f, 0, sizeof *f);
 }
 
-double tg_field_closest(const tg_field *f, const double x[3], uint32_t hint, double q[3],
-                        uint32_t *tri)
+/* The distance from x to the mesh and its nearest point q, found by
+ * walking from triangle hint to neighbours while they are nearer: exact
+ * when x is nearer to the mesh than its local feature size, an upper bound
+ * otherwise.  *tri gets the triangle reached. */
+static double walk_closest(const tg_field *f, const double x[3], uint32_t hint, double q[3],
+                           uint32_t *tri)
 {
     uint32_t cur = hint;
     double best = dist2_face(f, x, cur, q), p[3];
@@ -283,7 +287,7 @@ double tg_field_nearest(const tg_field *f, const double x[3], double q[3], uint3
         if (t == UINT32_MAX || j < nseen)
             continue;
         seen[nseen++] = t;
-        double p[3], d = tg_field_closest(f, x, t, p, &t);
+        double p[3], d = walk_closest(f, x, t, p, &t);
         if (d < best) {
             best = d;
             best_tri = t;

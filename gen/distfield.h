@@ -54,13 +54,6 @@ const tg_brick *tg_field_brick(const tg_field *f, int32_t bx, int32_t by, int32_
 /* Grid point i's position. */
 void tg_field_point(const tg_field *f, const int32_t i[3], double x[3]);
 
-/* The distance from x to the mesh and its nearest point q, found by
- * walking from triangle `hint` to neighbours while they are nearer: exact
- * when x is nearer to the mesh than its local feature size, an upper
- * bound otherwise.  *tri (may be NULL) gets the triangle reached. */
-double tg_field_closest(const tg_field *f, const double x[3], uint32_t hint, double q[3],
-                        uint32_t *tri);
-
 /* The distance from x to the mesh and its nearest point q, by walks from
  * the nearest triangles of the corners of x's grid cube (so where two
  * sheets compete, both are tried): INFINITY when no corner is in the

@@ -43,24 +43,19 @@ static int permutation_is_even(const int p[4])
     return inv % 2 == 0;
 }
 
-static int grow_soup(tg_soup *s, int verts, int faces)
+/* Room for one item more in *arr (n used of *cap, each `per` elements of
+ * size elem): doubles the capacity, starting at first. */
+static int make_room(void **arr, uint32_t n, uint32_t *cap, size_t per, size_t elem,
+                     uint32_t first)
 {
-    if (verts && s->nverts == s->capverts) {
-        uint32_t cap = s->capverts ? 2 * s->capverts : 4096;
-        double *p = tg_big_realloc(s->pos, 3 * (size_t)cap * sizeof *p);
-        if (!p)
-            return -1;
-        s->pos = p;
-        s->capverts = cap;
-    }
-    if (faces && s->nfaces + 2 > s->capfaces) {
-        uint32_t cap = s->capfaces ? 2 * s->capfaces : 8192;
-        uint32_t *t = tg_big_realloc(s->tri, 3 * (size_t)cap * sizeof *t);
-        if (!t)
-            return -1;
-        s->tri = t;
-        s->capfaces = cap;
-    }
+    if (n < *cap)
+        return 0;
+    uint32_t c = *cap ? 2 * *cap : first;
+    void *p = tg_big_realloc(*arr, (size_t)c * per * elem);
+    if (!p)
+        return -1;
+    *arr = p;
+    *cap = c;
     return 0;
 }
 
@@ -120,7 +115,7 @@ static uint32_t edge_vertex(march *m, int a, int b)
     uint32_t v = tg_u64map_put(&m->edges, key, s->nverts);
     if (v != s->nverts)
         return v;
-    if (grow_soup(s, 1, 0))
+    if (make_room((void **)&s->pos, s->nverts, &s->capverts, 3, sizeof *s->pos, 4096))
         return UINT32_MAX;
     double p[3], q[3];
     corner_point(m, lo, p);
@@ -133,7 +128,8 @@ static uint32_t edge_vertex(march *m, int a, int b)
 static int add_face(march *m, uint32_t a, uint32_t b, uint32_t c)
 {
     tg_soup *s = m->out;
-    if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX || grow_soup(s, 0, 1))
+    if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX ||
+        make_room((void **)&s->tri, s->nfaces, &s->capfaces, 3, sizeof *s->tri, 8192))
         return -1;
     if (s->nfaces >= TG_MAX_FACES) {
         tg_diag_plain(m->d, "the sampled solid would have more than %d triangles: the "

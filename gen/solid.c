@@ -133,29 +133,19 @@ static tg_mesh *soup_mesh(const tg_soup *sp, const uint32_t *keep, uint32_t nkee
     return m;
 }
 
-/* sp decimated within err (scaled units) into *out (zeroed first): the
- * same vertices, fewer faces.  Returns 0, or -1 when
- * memory runs out. */
-static int decimated(const tg_soup *sp, double err, tg_soup *out)
+/* The faces of sp decimated within err (scaled units), as a mesh of the
+ * vertices they use; NULL when memory runs out. */
+static tg_mesh *decimated(const tg_soup *sp, double err)
 {
-    memset(out, 0, sizeof *out);
-    out->pos = tg_big_alloc(3 * ((size_t)sp->nverts + 1) * sizeof *out->pos);
-    out->tri = tg_big_alloc(3 * ((size_t)sp->nfaces + 1) * sizeof *out->tri);
-    if (!out->pos || !out->tri) {
-        tg_soup_free(out);
-        return -1;
-    }
-    out->capverts = out->nverts = sp->nverts;
-    out->capfaces = sp->nfaces;
-    memcpy(out->pos, sp->pos, 3 * (size_t)sp->nverts * sizeof *out->pos);
+    uint32_t *keep = malloc(3 * ((size_t)sp->nfaces + 1) * sizeof *keep);
+    if (!keep)
+        return NULL;
     if (sp->nfaces)
-        memcpy(out->tri, sp->tri, 3 * (size_t)sp->nfaces * sizeof *out->tri);
-    out->nfaces = tg_decimate(out->pos, out->nverts, out->tri, sp->nfaces, err);
-    if (out->nfaces == UINT32_MAX) {
-        tg_soup_free(out);
-        return -1;
-    }
-    return 0;
+        memcpy(keep, sp->tri, 3 * (size_t)sp->nfaces * sizeof *keep);
+    uint32_t n = tg_decimate(sp->pos, sp->nverts, keep, sp->nfaces, err);
+    tg_mesh *m = n == UINT32_MAX ? NULL : soup_mesh(sp, keep, n);
+    free(keep);
+    return m;
 }
 
 /* Crossing faces of m with its points as STL writes them (float32, whose
@@ -179,7 +169,7 @@ static uint64_t crossings_as_written(const tg_mesh *m, double cell)
 static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats *st,
                          tg_diag *d)
 {
-    tg_soup soup, dec = {0};
+    tg_soup soup;
     tg_solid_stats raw = {0};
     if (tg_march(f, h / 2, &soup, d))
         return NULL;
@@ -192,15 +182,12 @@ static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats
     }
     raw.triangles_sampled = soup.nfaces;
     *st = raw;
-    if (decimated(&soup, SIMPLIFY_SHARE * acc * h, &dec) == 0)
-        out = soup_mesh(&dec, dec.tri, dec.nfaces);
+    out = decimated(&soup, SIMPLIFY_SHARE * acc * h);
     /* a collapse can bring a face through a nearby sheet (a thin wall where
      * a cavity nearly closes): then the marching result, embedded by
      * construction, is kept */
-    if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler &&
-        crossings_as_written(out, h) == 0) {
-        st->triangles_sampled = raw.triangles_sampled;
-    } else {
+    if (!out || !check_solid(out, st) || st->shells != raw.shells || st->euler != raw.euler ||
+        crossings_as_written(out, h) != 0) {
         tg_mesh_free(out);
         out = whole;
         whole = NULL;
@@ -208,7 +195,6 @@ static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats
     }
 done:
     tg_mesh_free(whole);
-    tg_soup_free(&dec);
     tg_soup_free(&soup);
     return out;
 }
