@@ -43,8 +43,11 @@ warnings() { grep -E 'Warning|Possible .*Error|Error' "$1" | grep -v 'Stream to 
 # (with the messages) when povray fails or says anything is wrong
 render() {
     local scene=$1 out=$2; shift 2
-    if ! povray +I"$scene" +O"$out" +W$W +H$H -A -D -V -GS -GR +FN "$@" >"$out.log" 2>&1; then
-        echo "povray failed on $scene: $(grep -m3 -E 'Error' "$out.log")"
+    povray +I"$scene" +O"$out" +W$W +H$H -A -D -V -GS -GR +FN "$@" >"$out.log" 2>&1
+    local rc=$?
+    if [ $rc != 0 ]; then
+        # the exit status and the log's end too: a crash prints no Error line
+        echo "povray failed on $scene (exit $rc): $(grep -m3 -E 'Error' "$out.log" || tail -n 5 "$out.log")"
         return 1
     fi
     if warnings "$out.log" >/dev/null; then
