@@ -40,6 +40,14 @@ static inline double norm3(const double a[3])
     return m * sqrt(dot3(b, b));
 }
 
+/* Distance between a and b. */
+static inline double dist3(const double a[3], const double b[3])
+{
+    double d[3];
+    sub3(a, b, d);
+    return norm3(d);
+}
+
 /* Scales a to unit length; returns 0 (a untouched) when it is too short. */
 static inline int normalize3(double a[3])
 {

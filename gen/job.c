@@ -12,6 +12,7 @@
 
 #include "degree.h"
 #include "diag.h"
+#include "pieces.h"
 #include "mesh.h"
 #include "shell.h"
 #include "spec.h"
@@ -319,6 +320,24 @@ static int coarse_build(const tg_job *job, tg_shell_kind kind, coarse_level *c, 
     return tg_thickness_limits(&job->surf, c->mesh, &c->topo, &c->shell, &c->th);
 }
 
+/* Whether the library gets a printable union: where the surface has no
+ * valid shell of its own (it crosses or touches itself) or the shell's
+ * limit depends on the mesh (singular points). */
+static int needs_print(const tg_shell *sh, const tg_thickness *th)
+{
+    return sh->kind == TG_SHELL_DISPLAY || th->mesh_dependent;
+}
+
+/* The print mesh at TG_SCAD_PRINT_TOLERANCE and its pieces; -1 when they
+ * cannot be made (the library is then written without them). */
+static int print_build(const tg_job *job, tg_mesh **pm, tg_pieces *pc)
+{
+    tg_mesh_options mo = {.tolerance = TG_SCAD_PRINT_TOLERANCE};
+    tg_diag d = {0};
+    *pm = tg_mesh_build(&job->surf, &mo, &d);
+    return *pm ? tg_pieces_build(&job->surf, *pm, pc, &d) : -1;
+}
+
 /* The library with its coarse level, or without one when the coarse mesh
  * cannot be built or shelled alike (the fine level alone is still right). */
 static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_diag *d)
@@ -331,7 +350,14 @@ static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_di
         return -1;
     int have = coarse_build(job, sh->kind, &c, &cd) == 0;
     tg_scad_coarse lod = {c.mesh, &c.shell, &c.th};
-    int rc = tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL, opt, d);
+    tg_mesh *pm = NULL;
+    tg_pieces pc = {0};
+    int print = needs_print(sh, th) && print_build(job, &pm, &pc) == 0;
+    tg_scad_print pr = {pm, &pc};
+    int rc = tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL,
+                           print ? &pr : NULL, opt, d);
+    tg_pieces_free(&pc);
+    tg_mesh_free(pm);
     coarse_free(&c);
     return rc;
 }

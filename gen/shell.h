@@ -19,6 +19,12 @@
  * local validity, independent of curvature (thickness.c). */
 double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m);
 
+/* tg_thickness_limits with the curvature taken at the mesh vertices only,
+ * for a mesh that is part of a surface: the search on the exact surface
+ * would leave the part (and climb to a singular point it does not hold). */
+int tg_thickness_limits_sampled(const tg_surface *s, const tg_mesh *m, const tg_topology *t,
+                                const tg_shell *sh, tg_thickness *th);
+
 /* The rules a printable solid at opt->thickness (scaled units) must meet:
  * a shell that is not DISPLAY, 0 < thickness < scale * th->limit (0 <=
  * for HOLLOW).  Returns 0, or -1 with d set (write_stl.c; stl and pov). */

@@ -6,6 +6,7 @@
 #include "bigmem.h"
 #include "diag.h"
 #include "distfield.h"
+#include "geom.h"
 #include "marching.h"
 #include "stats.h"
 
@@ -163,6 +164,58 @@ static uint64_t crossings_as_written(const tg_mesh *m, double cell)
     return n;
 }
 
+static uint32_t root(uint32_t *up, uint32_t x)
+{
+    while (up[x] != x)
+        x = up[x] = up[up[x]];
+    return x;
+}
+
+/* Drops the shells of sp that enclose less than min_vol (either sign):
+ * specks of a sampled boundary where the level set has a feature smaller
+ * than the grid (the tip of a cavity that narrows to a cusp can come out
+ * as a separate bubble), which a finer grid would not show.  Returns the
+ * number dropped, or -1 when memory runs out. */
+static int drop_specks(tg_soup *sp, double min_vol)
+{
+    uint32_t *up = malloc(((size_t)sp->nverts + 1) * sizeof *up);
+    double *vol = calloc((size_t)sp->nverts + 1, sizeof *vol);
+    int dropped = 0;
+    if (!up || !vol) {
+        free(up);
+        free(vol);
+        return -1;
+    }
+    for (uint32_t v = 0; v < sp->nverts; v++)
+        up[v] = v;
+    for (uint32_t f = 0; f < sp->nfaces; f++) {
+        const uint32_t *t = &sp->tri[3 * (size_t)f];
+        uint32_t a = root(up, t[0]), b = root(up, t[1]), c = root(up, t[2]);
+        up[b] = a;
+        up[root(up, c)] = a;
+    }
+    for (uint32_t f = 0; f < sp->nfaces; f++) {
+        const uint32_t *t = &sp->tri[3 * (size_t)f];
+        vol[root(up, t[0])] += tri_volume(&sp->pos[3 * (size_t)t[0]], &sp->pos[3 * (size_t)t[1]],
+                                          &sp->pos[3 * (size_t)t[2]]);
+    }
+    uint32_t n = 0;
+    for (uint32_t f = 0; f < sp->nfaces; f++) {
+        const uint32_t *t = &sp->tri[3 * (size_t)f];
+        uint32_t r = root(up, t[0]);
+        if (fabs(vol[r]) < min_vol) {
+            dropped += vol[r] != 0;
+            vol[r] = 0;     /* counted once */
+            continue;
+        }
+        memmove(&sp->tri[3 * (size_t)n++], t, 3 * sizeof *t);
+    }
+    sp->nfaces = n;
+    free(up);
+    free(vol);
+    return dropped;
+}
+
 /* The boundary at distance h/2 of the field: marched and decimated; the
  * undecimated one when decimation changed the shells or the Euler
  * characteristic or made faces cross. */
@@ -173,7 +226,9 @@ static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats
     tg_solid_stats raw = {0};
     if (tg_march(f, h / 2, &soup, d))
         return NULL;
-    tg_mesh *out = NULL, *whole = soup_mesh(&soup, soup.tri, soup.nfaces);
+    double g = h / CELLS_PER_THICKNESS;
+    tg_mesh *out = NULL, *whole = drop_specks(&soup, g * g * g) < 0 ? NULL
+                                  : soup_mesh(&soup, soup.tri, soup.nfaces);
     if (!whole || !check_solid(whole, &raw)) {
         /* marching tetrahedra make a closed manifold by construction */
         tg_diag_plain(d, whole ? "internal error: the sampled boundary is not a closed "

@@ -238,8 +238,10 @@ static double extent(const tg_topology *t)
     return ext;
 }
 
-int tg_thickness_limits(const tg_surface *s, const tg_mesh *m, const tg_topology *t,
-                        const tg_shell *sh, tg_thickness *th)
+/* tg_thickness_limits; refine_it: search the exact surface beyond the
+ * vertices where the surface has no singular vertex. */
+static int limits(const tg_surface *s, const tg_mesh *m, const tg_topology *t,
+                  const tg_shell *sh, int refine_it, tg_thickness *th)
 {
     double *u, b;
     int hollow;
@@ -260,7 +262,7 @@ int tg_thickness_limits(const tg_surface *s, const tg_mesh *m, const tg_topology
         for (int k = 0; k < 3; k++)
             u[3 * (size_t)v + (size_t)k] = -sh->dir[3 * ((size_t)m->nverts + v) + (size_t)k];
     hollow = sh->kind == TG_SHELL_HOLLOW;
-    b = max_bend(s, m, m->res, u, hollow, !th->mesh_dependent);
+    b = max_bend(s, m, m->res, u, hollow, refine_it && !th->mesh_dependent);
     th->curvature = b > 0 ? (hollow ? 1 : 2) / b : HUGE_VAL;
     th->flip = tg_shell_flip_limit(sh, m);
     th->limit = th->flip < th->curvature ? th->flip : th->curvature;
@@ -268,4 +270,16 @@ int tg_thickness_limits(const tg_surface *s, const tg_mesh *m, const tg_topology
         th->limit = extent(t);     /* a plane: nothing bends */
     free(u);
     return 0;
+}
+
+int tg_thickness_limits(const tg_surface *s, const tg_mesh *m, const tg_topology *t,
+                        const tg_shell *sh, tg_thickness *th)
+{
+    return limits(s, m, t, sh, 1, th);
+}
+
+int tg_thickness_limits_sampled(const tg_surface *s, const tg_mesh *m, const tg_topology *t,
+                                const tg_shell *sh, tg_thickness *th)
+{
+    return limits(s, m, t, sh, 0, th);
 }

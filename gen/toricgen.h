@@ -494,13 +494,27 @@ typedef struct {
  * whose shell has no more (BOSL2's vnf_validate: about 17 s at 400). */
 #define TG_SCAD_COARSE_FACES 400
 
+/* The printable union of a surface without a single offset solid (one
+ * that crosses or touches itself, or has singular points): a mesh of it at
+ * chord error TG_SCAD_PRINT_TOLERANCE of the size cut into pieces whose
+ * slabs are each a valid solid, and balls at the singular points
+ * (gen/pieces.h, README.md "Printable unions in OpenSCAD"). */
+typedef struct tg_pieces tg_pieces;
+typedef struct {
+    const tg_mesh *mesh;
+    const tg_pieces *pieces;
+} tg_scad_print;
+#define TG_SCAD_PRINT_TOLERANCE 3e-4
+
 /* OpenSCAD library: module toric_NAME(scale, thickness[, drain]), function
  * toric_NAME_vnf (BOSL2 VNF), toric_NAME_max_thickness; with coarse (may
- * be NULL) the same named toric_NAME_coarse* from the coarse mesh. */
+ * be NULL) the same named toric_NAME_coarse* from the coarse mesh; with
+ * print (may be NULL) module toric_NAME_print(scale, thickness, ball),
+ * which toric_NAME uses where its own shell is not valid. */
 int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
                   const tg_topology *t, const tg_shell *sh,
                   const tg_thickness *th, const tg_scad_coarse *coarse,
-                  const tg_write_options *opt, tg_diag *d);
+                  const tg_scad_print *print, const tg_write_options *opt, tg_diag *d);
 
 /* OpenSCAD library of an offset solid (tg_solid_build at opt's thickness
  * and scale): module toric_NAME_offset(), function toric_NAME_offset_vnf()

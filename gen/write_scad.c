@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "out.h"
+#include "pieces.h"
 #include "toric.h"
 
 /* Largest m * 10^k <= x with m in a short list of round mantissas. */
@@ -191,6 +192,7 @@ typedef struct {
     const tg_shell *sh;
     const tg_thickness *th;
     const tg_scad_coarse *coarse;   /* NULL: no coarse level */
+    const tg_scad_print *print;     /* NULL: no printable union */
     const char *spec_path;
 } scad_parts;
 
@@ -215,10 +217,26 @@ static void put_header(tg_out *o, const scad_parts *p, const char *id, double s,
     if (p->coarse)
         tg_out_printf(o, "//   vnf = toric_%s_coarse_vnf(scale, thickness);  // %lu triangles thickened, for vnf_validate\n",
                       id, (unsigned long)p->coarse->shell->nfaces);
+    if (p->print)
+        tg_out_printf(o, "//   toric_%s_print(scale, thickness, ball = 0);  // printable: a union of slabs and balls\n", id);
     tg_out_printf(o, "//   echo(toric_%s_max_thickness(scale));\n//\n", id);
     tg_out_str(o, "// scale multiplies the paper's coordinates; thickness is in the scaled units\n"
                   "// (mm).  Faces are clockwise seen from outside.\n");
-    put_with_id(o, kind_text(sh->kind), id);
+    if (!p->print || sh->kind != TG_SHELL_DISPLAY)
+        put_with_id(o, kind_text(sh->kind), id);
+    if (p->print)
+        put_with_id(o, sh->kind == TG_SHELL_DISPLAY
+                           ? "// PRINTABLE AS A UNION: no single offset of this surface is a solid, so\n"
+                             "// toric_@(scale, thickness > 0) is toric_@_print(scale, thickness), a union()\n"
+                             "// of slabs and balls (below); thickness = 0 is the bare surface.\n"
+                             "// toric_@_vnf(scale, thickness > 0) gives two offset sheets at +-thickness/2\n"
+                             "// (they cross where the surface does): for display, not a solid; limit\n"
+                             "// toric_@_max_thickness(scale).\n"
+                           : "// From toric_@_max_thickness(scale) on (a limit that a singular point keeps\n"
+                             "// small), toric_@(scale, thickness) is toric_@_print(scale, thickness): a\n"
+                             "// union() of slabs and balls (below), valid up to\n"
+                             "// toric_@_print_max_thickness(scale).\n",
+                    id);
     if (sh->why) {
         tg_out_str(o, "// Why: the surface ");
         tg_out_str(o, sh->why);
@@ -317,12 +335,19 @@ static void put_drain_module(tg_out *o, const char *id)
 
 /* The module: the polyhedron, with a drain hole cut for hollow shells; an
  * open surface refuses thickness 0 (its bare sheet is no solid). */
-static void put_module(tg_out *o, const char *id, const tg_shell *sh, double s, double t)
+static void put_module(tg_out *o, const char *id, const tg_shell *sh, double s, double t,
+                       int print)
 {
     int hollow = sh->kind == TG_SHELL_HOLLOW;
     tg_out_printf(o, "\nmodule toric_%s", id);
     put_defaults(o, s, t);
     tg_out_printf(o, "%s) {\n", hollow ? ", drain = 0" : "");
+    if (print && sh->kind == TG_SHELL_DISPLAY)
+        tg_out_printf(o, "    if (is_num(thickness) && thickness > 0)\n"
+                         "        toric_%s_print(scale, thickness);\n    else {\n", id);
+    else if (print)
+        tg_out_printf(o, "    if (is_num(thickness) && thickness > 0 && !(thickness < toric_%s_max_thickness(scale)))\n"
+                         "        toric_%s_print(scale, thickness);\n    else {\n", id, id);
     if (sh->kind == TG_SHELL_SLAB || sh->kind == TG_SHELL_ONESIDED)
         tg_out_printf(o, "    assert(thickness != 0,\n"
                          "           str(\"toric_%s: thickness = 0 is the bare sheet, which is not a solid: \",\n"
@@ -344,7 +369,8 @@ static void put_module(tg_out *o, const char *id, const tg_shell *sh, double s, 
                          "            _toric_%s_drain(scale, thickness, drain);\n"
                          "        }\n"
                          "    else\n    ", id);
-    tg_out_str(o, "    polyhedron(points = vnf[0], faces = vnf[1], convexity = 10);\n}\n");
+    tg_out_str(o, "    polyhedron(points = vnf[0], faces = vnf[1], convexity = 10);\n");
+    tg_out_str(o, print ? "    }\n}\n" : "}\n");
     if (hollow)
         put_drain_module(o, id);
 }
@@ -354,10 +380,10 @@ static void put_module(tg_out *o, const char *id, const tg_shell *sh, double s, 
  * keeps the module as fast as a literal.  Thickness 0 is the bare surface
  * for every kind (the solid it bounds for a closed one). */
 static void put_code(tg_out *o, const char *id, const tg_shell *sh,
-                     double lim, double s, double t)
+                     double lim, double s, double t, int print)
 {
     put_limit(o, id, lim, s);
-    put_module(o, id, sh, s, t);
+    put_module(o, id, sh, s, t, print);
     tg_out_printf(o, "\nfunction toric_%s_vnf", id);
     put_defaults(o, s, t);
     tg_out_str(o, ") =\n");
@@ -453,28 +479,175 @@ static void put_coarse(tg_out *o, tg_buf *b, const char *id, const tg_scad_coars
                      "// such as BOSL2's vnf_validate (quadratic in the face count).\n",
                   id, id, TG_SCAD_COARSE_TOLERANCE, (unsigned long)c->mesh->nverts,
                   (unsigned long)sh->nsurf, (unsigned long)sh->nfaces);
-    put_code(o, cid, sh, lim, sc, h);
+    put_code(o, cid, sh, lim, sc, h, 0);
     tg_buf_init(b, o);
     put_data(b, cid, c->mesh, sh);
     tg_buf_flush(b);
 }
 
+/* ---- the printable union (pieces.h) -------------------------------------- */
+
+/* The largest thickness the printable union takes, at scale 1. */
+static double print_limit(const tg_pieces *pc)
+{
+    return pc->level[pc->nlevels - 1].limit;
+}
+
+/* One level: [limit, [reach per ball], [piece faces, ...]], each piece's
+ * faces clockwise from outside into concat(b + u, b - u). */
+static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, int last)
+{
+    tg_buf_str(b, "[");
+    tg_buf_double(b, l->limit);
+    tg_buf_str(b, ", [");
+    for (uint32_t i = 0; i < nballs; i++) {
+        tg_buf_double(b, l->reach[i]);
+        tg_buf_str(b, i + 1 < nballs ? ", " : "");
+    }
+    tg_buf_str(b, "], [\n");
+    for (uint32_t k = 0; k < l->npieces; k++) {
+        tg_buf_str(b, "[");
+        for (uint32_t f = l->first[k]; f < l->first[k + 1]; f++) {
+            const uint32_t *t = &l->tri[3 * (size_t)f];
+            tg_buf_bytes(b, "[", 1);
+            tg_buf_u32(b, t[0]);
+            tg_buf_bytes(b, ",", 1);
+            tg_buf_u32(b, t[2]);
+            tg_buf_bytes(b, ",", 1);
+            tg_buf_u32(b, t[1]);
+            tg_buf_str(b, f + 1 < l->first[k + 1] ? "]," : "]");
+            if ((f - l->first[k]) % 8 == 7)
+                tg_buf_bytes(b, "\n", 1);
+        }
+        tg_buf_str(b, k + 1 < l->npieces ? "],\n" : "]\n");
+    }
+    tg_buf_str(b, last ? "]]\n" : "]],\n");
+}
+
+/* The vertex normals of the print mesh (zero where singular: those
+ * vertices are in no piece). */
+static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg_pieces *pc)
+{
+    put_vectors(b, id, "print_points", m->pos, m->nverts);
+    put_vectors(b, id, "print_normals", m->vnormal, m->nverts);
+    put_vectors(b, id, "print_centres", pc->centre, pc->nballs);
+    put_function(b, id, "print_levels");
+    for (int i = 0; i < pc->nlevels; i++)
+        put_level(b, &pc->level[i], pc->nballs, i + 1 == pc->nlevels);
+    tg_buf_str(b, "];\n");
+}
+
+static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const tg_pieces *pc)
+{
+    tg_out_printf(o, "\n// ---- Printable solid: toric_%s_print(scale, thickness, ball) ----\n"
+                     "// No offset of the whole surface is a solid here, so the printable solid is a\n"
+                     "// union(): a mesh of the surface (%lu triangles, chord error %g of its size)\n"
+                     "// cut into pieces whose own slabs (sheets at +-thickness/2, flat walls on\n"
+                     "// their rims) are each a valid solid, crossing sheets in different pieces,\n"
+                     "// and a ball at each singular point (%lu) holding every point within\n"
+                     "// thickness/2 of the faces cut away around it (those whose slab would not\n"
+                     "// be valid at the level's thickness).  Levels trade ball size for\n"
+                     "// thickness; the first whose limit exceeds the thickness is used:\n",
+                  id, (unsigned long)m->nfaces, TG_SCAD_PRINT_TOLERANCE, (unsigned long)pc->nballs);
+    for (int i = 0; i < pc->nlevels; i++) {
+        const tg_piece_level *l = &pc->level[i];
+        double r = 0;
+        for (uint32_t k = 0; k < pc->nballs; k++)
+            r = fmax(r, l->reach[k]);
+        tg_out_printf(o, "//   level %d: thickness < %.4g x scale, %lu pieces, ball >= %.4g x scale + thickness/2\n",
+                      i, l->limit, (unsigned long)l->npieces, r);
+    }
+    tg_out_str(o, "// ball = 0 takes the smallest; a larger ball must still hold the cut.\n"
+                  "// CGAL (OpenSCAD 2021) is slow on unions of many faces; OpenSCAD 2025's\n"
+                  "// Manifold backend renders them in seconds.\n");
+}
+
+static void put_print_code(tg_out *o, const char *id, const tg_pieces *pc, double s, double t)
+{
+    double lim = print_limit(pc);
+    tg_out_printf(o, "\ntoric_%s_print_max_thickness = ", id);
+    tg_out_double(o, lim);
+    tg_out_printf(o, ";\n\nfunction toric_%s_print_max_thickness(scale = ", id);
+    tg_out_double(o, s);
+    tg_out_printf(o, ") = scale * toric_%s_print_max_thickness;\n", id);
+    tg_out_printf(o, "\n// The level used: the first whose limit exceeds the thickness.\n"
+                     "function toric_%s_print_level", id);
+    put_defaults(o, s, t);
+    tg_out_printf(o, ") =\n    let (l = _toric_%s_print_levels())\n"
+                     "    [for (i = [0 : len(l) - 1]) if (thickness < scale * l[i][0]) i][0];\n", id);
+    tg_out_printf(o, "\n// The smallest ball radius at the singular points (0 when there are none).\n"
+                     "function toric_%s_print_min_ball", id);
+    put_defaults(o, s, t);
+    tg_out_printf(o, ") =\n    let (l = _toric_%s_print_levels()[toric_%s_print_level(scale, thickness)])\n"
+                     "    len(l[1]) == 0 ? 0 : scale * max(l[1]) + thickness / 2;\n", id, id);
+    tg_out_printf(o, "\nmodule toric_%s_print", id);
+    put_defaults(o, s, t);
+    tg_out_printf(o, ", ball = 0) {\n"
+                     "    assert(is_num(scale) && scale > 0,\n"
+                     "           str(\"toric_%s_print: scale = \", scale, \" must be a positive number\"));\n"
+                     "    assert(is_num(thickness) && thickness > 0 && thickness < toric_%s_print_max_thickness(scale),\n"
+                     "           str(\"toric_%s_print: thickness = \", thickness, \" is outside the range 0 < thickness < \",\n"
+                     "               toric_%s_print_max_thickness(scale), \" at scale = \", scale,\n"
+                     "               \" (beyond it a piece's offset would reach its smallest radius of curvature)\"));\n"
+                     "    min_ball = toric_%s_print_min_ball(scale, thickness);\n"
+                     "    assert(is_num(ball) && (ball == 0 || ball >= min_ball),\n"
+                     "           str(\"toric_%s_print: ball = \", ball, \" must be 0 (the smallest) or at least \",\n"
+                     "               min_ball, \" to hold the faces cut around the singular points\"));\n"
+                     "    l = _toric_%s_print_levels()[toric_%s_print_level(scale, thickness)];\n"
+                     "    b = scale * _toric_%s_print_points();\n"
+                     "    u = (thickness / 2) * _toric_%s_print_normals();\n"
+                     "    p = concat(b + u, b - u);\n"
+                     "    r = ball > 0 ? ball : min_ball;\n"
+                     "    union() {\n"
+                     "        for (f = l[2])\n"
+                     "            polyhedron(points = p, faces = f, convexity = 10);\n"
+                     "        // a 32-gon sphere lies inside its radius: grown to hold r\n"
+                     "        for (c = _toric_%s_print_centres())\n"
+                     "            translate(scale * c)\n"
+                     "                sphere(r = r / (cos(180 / 32) * cos(180 / 32)), $fn = 32);\n"
+                     "    }\n}\n",
+                  id, id, id, id, id, id, id, id, id, id, id);
+}
+
+static void put_print(tg_out *o, tg_buf *b, const char *id, const tg_scad_print *p, double s,
+                      double t)
+{
+    put_print_header(o, id, p->mesh, p->pieces);
+    put_print_code(o, id, p->pieces, s, t);
+    tg_buf_init(b, o);
+    put_print_data(b, id, p->mesh, p->pieces);
+    tg_buf_flush(b);
+}
+
+/* The print module's default thickness: the library's when that is a
+ * valid one for it, else 1.2 mm or less when that would pass half its
+ * limit. */
+static double print_thickness(const tg_pieces *pc, double sc, double h)
+{
+    double lim = sc * print_limit(pc), t = nice_below(0.5 * lim);
+    if (h > 0 && h < lim)
+        return h;
+    return t < 1.2 ? t : 1.2;
+}
+
 int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
                   const tg_topology *t, const tg_shell *sh,
                   const tg_thickness *th, const tg_scad_coarse *coarse,
-                  const tg_write_options *opt, tg_diag *d)
+                  const tg_scad_print *print, const tg_write_options *opt, tg_diag *d)
 {
-    scad_parts parts = {s, t, sh, th, coarse, opt->spec_path};
+    scad_parts parts = {s, t, sh, th, coarse, print, opt->spec_path};
     char id[TG_NAME_LEN];
     double lim = th->limit, sc, h;
 
     sc = default_scale(t, opt);
     h = default_thickness(opt, sh->kind, sc * lim);
-    if (check_range(opt, sh->kind, sc * lim, d) != 0)
+    if (print && !opt->has_thickness && sh->kind != TG_SHELL_DISPLAY)
+        h = print_thickness(print->pieces, sc, 0);  /* the shell's own limit is tiny */
+    if (check_range(opt, sh->kind, sc * fmax(lim, print ? print_limit(print->pieces) : 0), d) != 0)
         return -1;
     tg_ident(id, sizeof id, "", s->name);
     put_header(o, &parts, id, sc, h);
-    put_code(o, id, sh, lim, sc, h);
+    put_code(o, id, sh, lim, sc, h, print != NULL);
     tg_buf *b = malloc(sizeof *b);
     if (!b) {
         tg_diag_plain(d, "out of memory");
@@ -485,6 +658,8 @@ int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
     tg_buf_flush(b);
     if (coarse)
         put_coarse(o, b, id, coarse, sc, h);
+    if (print)
+        put_print(o, b, id, print, sc, print_thickness(print->pieces, sc, h));
     free(b);
     if (o->failed) {
         tg_diag_plain(d, "scad: write failed");

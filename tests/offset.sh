@@ -15,7 +15,9 @@
 #                         points only from the library): every edge used once
 #                         in each direction, and the shells and Euler
 #                         characteristic of the table in README.md ("Offset
-#                         solids"), and no two facets crossing
+#                         solids"; for the 1-horn and spindle cyclides also
+#                         counted on a grid of exact distances), and no two
+#                         facets crossing
 #   offset-volume-NAME-K  the STL's volume within 3 % of a Monte Carlo count
 #                         of the points within H/2 of the exact surface
 #                         (176k stratified points; for sphere and torus, of
@@ -53,13 +55,17 @@ make -s build/solidcheck build/randspec >"$TMP/make.log" 2>&1 || { fail offset-b
 # shells and Euler characteristic of the boundary at thickness K % (README.md
 # table): while the H/2-neighbourhood retracts onto the surface X its
 # boundary has Euler characteristic 2 chi(X) (4 for the closed sphere-like
-# images and the cross-cap, 0 for the torus, 2 for discs); at 7 % the
-# 1-horn and spindle cyclides' inner cavity has closed
+# images and the cross-cap, 0 for the torus, 2 for discs, 2 for the 1-horn
+# cyclide: a torus with one circle pinched to its horn point, chi 1, whose
+# boundary is an outer sphere and a torus cavity); at 7 % the spindle
+# cyclide's inner cavity has closed, which no rule gives: for these two,
+# build/solidcheck also counts shells and Euler characteristic on a grid of
+# exact distances (cells of H/4), which must agree
 expect_topology() {
     case $1:$2 in
     cross_cap:*|horn2_biangle:*|sphere:*) echo "2 4" ;;
-    horn2_cyclide:*|horn1_cyclide:4|spindle_cyclide:4) echo "3 4" ;;
-    horn1_cyclide:7|spindle_cyclide:7) echo "2 2" ;;
+    horn2_cyclide:*|spindle_cyclide:4) echo "3 4" ;;
+    horn1_cyclide:*|spindle_cyclide:7) echo "2 2" ;;
     torus:*) echo "2 0" ;;
     *) echo "1 2" ;;
     esac
@@ -76,7 +82,7 @@ closed_form() {
 
 # one_surface SPEC: all checks of it, output to $TMP/NAME.out
 one_surface() {
-    local spec=$1.toric n diag k h stl c want v mc force
+    local spec=$1.toric n diag k h stl c want v mc force vox note
     n=$(basename "$1")
     diag=$($TG info "$spec" | awk -v s=$SCALE '$1 == "bbox:" { print sqrt(($5-$2)^2 + ($6-$3)^2 + ($7-$4)^2) * s }')
     for k in 4 7; do
@@ -89,13 +95,17 @@ one_surface() {
             continue
         fi
         pass "offset-$n-$k" "H = $h"
-        build/solidcheck "$spec" "$h" $SCALE "$stl" >"$c" 2>&1 || { fail "offset-topo-$n-$k" "$(tail -2 "$c")"; continue; }
+        # the voxel count where the table's value is not the rule's (below)
+        case $n in horn1_cyclide|spindle_cyclide) vox=1 note=", sampled alike" ;; *) vox=0 note="" ;; esac
+        SOLIDCHECK_VOXELS=$vox build/solidcheck "$spec" "$h" $SCALE "$stl" >"$c" 2>&1 ||
+            { fail "offset-topo-$n-$k" "$(tail -2 "$c")"; continue; }
         set -- $(expect_topology "$n" $k)
         if [ "$(key bad_edges "$c")" = 0 ] && [ "$(key shells "$c")" = "$1" ] && [ "$(key euler "$c")" = "$2" ] &&
-            [ "$(key self_intersections "$c")" = 0 ]; then
-            pass "offset-topo-$n-$k" "$1 shells, euler $2, no facets crossing"
+            [ "$(key self_intersections "$c")" = 0 ] &&
+            { [ $vox = 0 ] || [ "$(key voxel_shells "$c") $(key voxel_euler "$c")" = "$1 $2" ]; }; then
+            pass "offset-topo-$n-$k" "$1 shells, euler $2, no facets crossing$note"
         else
-            fail "offset-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c"), crossing pairs $(key self_intersections "$c") (want $1 shells, euler $2, 0)"
+            fail "offset-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c"), crossing pairs $(key self_intersections "$c"), sampled $(key voxel_shells "$c") $(key voxel_euler "$c") (want $1 shells, euler $2, 0)"
         fi
         v=$(admesh_ok "offset-admesh-$n-$k" "$stl" "$1") && pass "offset-admesh-$n-$k" "$1 parts, volume $v"
         v=$(key volume "$c") mc=$(key volume_mc "$c") want=$(closed_form "$n" "$h")
@@ -113,25 +123,6 @@ one_surface() {
     done
 }
 
-# cgal_cut NAME STL: OpenSCAD 2021.01 (CGAL) cuts the solid with a cube
-# (x, y > 0 away), without a warning or error, into a solid admesh finds
-# clean (no backwards edge, no disconnected facet)
-cgal_cut() {
-    local n=$1 stl=$2 c=$TMP/$1-cut back disc
-    printf 'difference() { import("%s"); translate([0, 0, -1000]) cube(2000); }\n' "$stl" >"$c.scad"
-    if ! timeout 600 openscad -o "$c.stl" "$c.scad" >"$c.log" 2>&1 || grep -qE 'WARNING|ERROR' "$c.log"; then
-        fail "offset-cgal-$n" "$(grep -m2 -E 'WARNING|ERROR' "$c.log" || tail -2 "$c.log")"
-        return
-    fi
-    admesh -e "$c.stl" >"$c.admesh" 2>&1
-    back=$(admesh_val "Backwards edges" "$c.admesh")
-    disc=$(sed -n 's/^Total disconnected facets *: *\([0-9]*\).*/\1/p' "$c.admesh")
-    if [ "$back" = 0 ] && [ "$disc" = 0 ]; then
-        pass "offset-cgal-$n" "$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/volume \1/p' "$c.admesh")"
-    else
-        fail "offset-cgal-$n" "admesh: backwards $back, disconnected $disc"
-    fi
-}
 
 # scad_offset NAME: 'toricgen scad --solid offset' at 7 %: OpenSCAD 2021.01
 # renders toric_NAME_offset() inside a difference() with a cube, without a
@@ -192,7 +183,7 @@ for s in $RANDOM_SPECS; do
     while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
 done
 for s in $OFFSET_SURFACES; do
-    { one_surface "$s"; [ -f "$TMP/$(basename "$s")-7.stl" ] && cgal_cut "$(basename "$s")" "$TMP/$(basename "$s")-7.stl"; } \
+    { one_surface "$s"; [ -f "$TMP/$(basename "$s")-7.stl" ] && cgal_cut "offset-cgal-$(basename "$s")" "$TMP/$(basename "$s")-7.stl" "$TMP/$(basename "$s")-cut"; } \
         >"$TMP/$(basename "$s").out" 2>&1 &
     while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
 done
@@ -213,20 +204,5 @@ else
     for s in $OFFSET_SURFACES; do for k in 4 7; do
         [ -f "$TMP/$(basename "$s")-$k.stl" ] && files+=("$TMP/$(basename "$s")-$k.stl")
     done; done
-    TG_NPM=$NPM node tests/manifold_check.mjs "${files[@]}" >"$TMP/manifold.out" 2>&1
-    for f in "${files[@]}"; do
-        id=$(basename "$f" .stl) c=${f%.stl}.check
-        line=$(grep -F "$f " "$TMP/manifold.out" | head -1)
-        st=$(tr ' ' '\n' <<<"$line" | sed -n 's/^status=//p')
-        parts=$(tr ' ' '\n' <<<"$line" | sed -n 's/^parts=//p')
-        genus=$(tr ' ' '\n' <<<"$line" | sed -n 's/^genus=//p')
-        vol=$(tr ' ' '\n' <<<"$line" | sed -n 's/^volume=//p')
-        want_g=$(calc "1 - $(key euler "$c") / 2")
-        if [ "$st" = NoError ] && [ "$parts" = "$(key shells "$c")" ] && [ "$genus" = "$want_g" ] &&
-            rel_ok "$vol" "$(key volume "$c")" 0.005; then
-            pass "offset-manifold-$id" "parts $parts, genus $genus, volume $vol"
-        else
-            fail "offset-manifold-$id" "${line:-no line} (want parts $(key shells "$c"), genus $want_g, volume $(key volume "$c"))"
-        fi
-    done
+    manifold_checks offset-manifold "" "${files[@]}"
 fi

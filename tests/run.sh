@@ -3,7 +3,7 @@
 #
 #   tests/run.sh [-k PATTERN] [-g GROUP]... [-j JOBS]
 #     -k PATTERN  only tests whose names match the grep -E pattern
-#     -g GROUP    only these groups (repeatable): openscad openscad2025 povray offset
+#     -g GROUP    only these groups (repeatable): openscad openscad2025 povray offset print
 #                 core core-san unit degree polygons dtoa output property fuzz
 #                 install runner
 #     -j JOBS     groups run side by side (default 2: this machine's cores;
@@ -33,6 +33,7 @@ all_groups=(
     "openscad2025 tests/scad2025.sh"
     "povray tests/pov.sh"
     "offset tests/offset.sh"
+    "print tests/print.sh"
     "property tests/property.sh"
     "core tests/core.sh"
     "fuzz tests/fuzz.sh"

@@ -28,7 +28,21 @@
  *                                where no other sheet is nearer) of their
  *                                distance to FILE's facets / h
  * each also as KEY_p99, the 99th percentile; both leave out points within EXCLUDE * h (default 2) of a
- * singular point of the surface (a vertex the mesh flags singular). */
+ * singular point of the surface (a vertex the mesh flags singular).
+ *
+ * With BALL (solidcheck SPEC THICKNESS SCALE FILE.stl EXCLUDE BALL), FILE
+ * is taken for a slab with flat walls on the rims and balls of radius BALL
+ * at the singular points (OpenSCAD's printable unions): the Monte Carlo
+ * count takes the points within h/2 of the surface whose nearest surface
+ * point is not on its rim (the boundary edges of the dense mesh), and the
+ * points in a ball; dev_out leaves out the walls (points nearer than
+ * 0.45 h to the surface, and those nearest to its rim within 5 % of h),
+ * whose distance inside the exact rim is rim_inset (a wall stands on the
+ * mesh's boundary edges, chords of the rim), and both leave out the points
+ * within BALL + EXCLUDE * h of a singular point.
+ * SOLIDCHECK_VOXELS=0 leaves out the grid count (voxel_shells,
+ * voxel_euler: shells and Euler characteristic of the sampled shape on
+ * cells of h/4, or h/SOLIDCHECK_CELLS). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -339,16 +353,51 @@ static long self_intersections(const solid *s, const tgrid *g)
     return n;
 }
 
-/* ---- main ---------------------------------------------------------------- */
+/* ---- the rim of the dense mesh -------------------------------------------- */
 
-static uint64_t rng = 0x2545f4914f6cdd1dULL;
-static double uniform(void)
+static int by_pair(const void *a, const void *b)
 {
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return (double)(rng >> 11) / 9007199254740992.0;
+    const uint32_t *x = a, *y = b;
+    return x[0] != y[0] ? (x[0] > y[0]) - (x[0] < y[0]) : (x[1] > y[1]) - (x[1] < y[1]);
 }
+
+/* The edges of tri used by one face, as degenerate triangles (a, b, b)
+ * that tri_dist measures as segments; returns their count. */
+static uint32_t rim_segments(const uint32_t *tri, uint32_t nf, uint32_t **out)
+{
+    uint32_t *e = malloc(6 * (size_t)nf * sizeof *e + 1), n = 0;
+    *out = malloc(9 * (size_t)nf * sizeof **out + 1);
+    for (uint32_t f = 0; f < nf; f++)
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = tri[3 * f + k], b = tri[3 * f + (k + 1) % 3];
+            e[2 * (3 * f + k)] = a < b ? a : b;
+            e[2 * (3 * f + k) + 1] = a < b ? b : a;
+        }
+    qsort(e, 3 * (size_t)nf, 2 * sizeof *e, by_pair);
+    for (size_t i = 0; i < 3 * (size_t)nf;) {
+        size_t j = i + 1;
+        while (j < 3 * (size_t)nf && !by_pair(&e[2 * i], &e[2 * j]))
+            j++;
+        if (j - i == 1) {
+            (*out)[3 * n] = e[2 * i];
+            (*out)[3 * n + 1] = (*out)[3 * n + 2] = e[2 * i + 1];
+            n++;
+        }
+        i = j;
+    }
+    free(e);
+    return n;
+}
+
+/* Whether the nearest surface point to p, at distance dist, is on the rim,
+ * within slack * h (the dense mesh's rim is a chord of the exact one). */
+static int nearest_on_rim(const tgrid *rim, uint32_t nrim, vec p, double dist, double h,
+                          double slack)
+{
+    return nrim && tgrid_dist(rim, p, dist + 2 * slack * h, 0) <= dist + slack * h;
+}
+
+/* ---- the solid's topology from a voxel grid -------------------------------- */
 
 static int near_singular(vec p, const vec *sing, uint32_t ns, double r)
 {
@@ -358,6 +407,157 @@ static int near_singular(vec p, const vec *sing, uint32_t ns, double r)
             return 1;
     }
     return 0;
+}
+
+
+/* What the solid should be, sampled: the points within h/2 of the surface
+ * (in slab mode: those whose nearest surface point is not on the rim, and
+ * the balls). */
+typedef struct {
+    const tgrid *surf, *rim;
+    uint32_t nrim;
+    const vec *sing;
+    uint32_t ns;
+    double h, ball;         /* ball < 0: the exact offset */
+} shape;
+
+static int inside(const shape *a, vec p)
+{
+    if (a->ball < 0)
+        return tgrid_dist(a->surf, p, a->h / 2, a->h / 2) < a->h / 2;
+    if (near_singular(p, a->sing, a->ns, a->ball))
+        return 1;
+    double dist = tgrid_dist(a->surf, p, a->h / 2, 0);
+    return dist < a->h / 2 && !nearest_on_rim(a->rim, a->nrim, p, dist, a->h, 0.01);
+}
+
+/* Labels the components of cells whose occupancy is want (6 neighbours,
+ * or 26 with diag), by flood fill; returns their count. */
+static int32_t label(const uint8_t *occ, int32_t *lab, const int n[3], int want, int diag)
+{
+    long total = (long)n[0] * n[1] * n[2];
+    long *stack = malloc((size_t)total * sizeof *stack);
+    int32_t count = 0;
+    for (long i = 0; i < total; i++)
+        lab[i] = -1;
+    for (long s = 0; s < total; s++) {
+        if (occ[s] != want || lab[s] >= 0)
+            continue;
+        long top = 0;
+        stack[top++] = s;
+        lab[s] = count;
+        while (top) {
+            long c = stack[--top];
+            int x = (int)(c % n[0]), y = (int)(c / n[0] % n[1]), z = (int)(c / ((long)n[0] * n[1]));
+            for (int dz = -1; dz <= 1; dz++)
+                for (int dy = -1; dy <= 1; dy++)
+                    for (int dx = -1; dx <= 1; dx++) {
+                        int k = abs(dx) + abs(dy) + abs(dz);
+                        if (k == 0 || (!diag && k > 1))
+                            continue;
+                        int X = x + dx, Y = y + dy, Z = z + dz;
+                        if (X < 0 || Y < 0 || Z < 0 || X >= n[0] || Y >= n[1] || Z >= n[2])
+                            continue;
+                        long q = ((long)Z * n[1] + Y) * n[0] + X;
+                        if (occ[q] == want && lab[q] < 0) {
+                            lab[q] = count;
+                            stack[top++] = q;
+                        }
+                    }
+        }
+        count++;
+    }
+    free(stack);
+    return count;
+}
+
+/* The Euler characteristic of the union of the closed occupied cells:
+ * vertices, edges and faces of the grid that touch an occupied cell, less
+ * the cells (V - E + F - C). */
+static long cubical_euler(const uint8_t *occ, const int n[3])
+{
+    long chi = 0;
+    /* element (i, j, k) with extents e = 0 or 1 per axis is in the union
+     * when one of the cells around it is occupied */
+    for (int e = 0; e < 8; e++) {
+        int ex = e & 1, ey = (e >> 1) & 1, ez = (e >> 2) & 1, dim = ex + ey + ez;
+        for (int k = 0; k <= n[2] - ez; k++)
+            for (int j = 0; j <= n[1] - ey; j++)
+                for (int i = 0; i <= n[0] - ex; i++) {
+                    int hit = 0;
+                    /* cells (i - 1 + a, ...) with a in 0..1 along the axes the element is thin in */
+                    for (int c = 0; c < 8 && !hit; c++) {
+                        int a = c & 1, b = (c >> 1) & 1, d = (c >> 2) & 1;
+                        if ((ex && a) || (ey && b) || (ez && d))
+                            continue;
+                        int X = i - (ex ? 0 : 1 - a), Y = j - (ey ? 0 : 1 - b), Z = k - (ez ? 0 : 1 - d);
+                        if (X < 0 || Y < 0 || Z < 0 || X >= n[0] || Y >= n[1] || Z >= n[2])
+                            continue;
+                        hit = occ[((long)Z * n[1] + Y) * n[0] + X];
+                    }
+                    if (hit)
+                        chi += (dim % 2) ? -1 : 1;
+                }
+    }
+    return chi;
+}
+
+/* Shells (boundary components: pairs of a solid and an empty component
+ * that touch) and Euler characteristic (2 chi of the solid) of the shape
+ * sampled on a grid of cells about h/4 across. */
+static void voxel_topology(const shape *a, vec lo, vec hi, long *shells, long *euler)
+{
+    double g = a->h / (getenv("SOLIDCHECK_CELLS") ? atof(getenv("SOLIDCHECK_CELLS")) : 4);
+    int n[3];
+    vec ext;
+    for (;;) {
+        lo = vsub(lo, (vec){2 * g, 2 * g, 2 * g});
+        hi = vadd(hi, (vec){2 * g, 2 * g, 2 * g});
+        ext = vsub(hi, lo);
+        n[0] = (int)(ext.x / g) + 1, n[1] = (int)(ext.y / g) + 1, n[2] = (int)(ext.z / g) + 1;
+        if ((double)n[0] * n[1] * n[2] <= 2.4e7)
+            break;
+        g *= 1.2;
+    }
+    long total = (long)n[0] * n[1] * n[2];
+    uint8_t *occ = malloc((size_t)total);
+    int32_t *ls = malloc((size_t)total * sizeof *ls), *le = malloc((size_t)total * sizeof *le);
+    for (int z = 0; z < n[2]; z++)
+        for (int y = 0; y < n[1]; y++)
+            for (int x = 0; x < n[0]; x++) {
+                vec p = {lo.x + (x + 0.5) * g, lo.y + (y + 0.5) * g, lo.z + (z + 0.5) * g};
+                occ[((long)z * n[1] + y) * n[0] + x] = (uint8_t)inside(a, p);
+            }
+    int32_t ns = label(occ, ls, n, 1, 1), ne = label(occ, le, n, 0, 0);
+    uint8_t *pair = calloc((size_t)ns * (size_t)ne + 1, 1);
+    for (long c = 0; c < total; c++)
+        for (int ax = 0; ax < 3; ax++) {
+            long step = ax == 0 ? 1 : ax == 1 ? n[0] : (long)n[0] * n[1];
+            int coord = (int)(ax == 0 ? c % n[0] : ax == 1 ? c / n[0] % n[1] : c / ((long)n[0] * n[1]));
+            if (coord + 1 >= n[ax] || occ[c] == occ[c + step])
+                continue;
+            long sc = occ[c] ? c : c + step, ec = occ[c] ? c + step : c;
+            pair[(size_t)ls[sc] * (size_t)ne + (size_t)le[ec]] = 1;
+        }
+    *shells = 0;
+    for (size_t i = 0; i < (size_t)ns * (size_t)ne; i++)
+        *shells += pair[i];
+    *euler = 2 * cubical_euler(occ, n);
+    free(pair);
+    free(occ);
+    free(ls);
+    free(le);
+}
+
+/* ---- main ---------------------------------------------------------------- */
+
+static uint64_t rng = 0x2545f4914f6cdd1dULL;
+static double uniform(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return (double)(rng >> 11) / 9007199254740992.0;
 }
 
 static int by_value(const void *a, const void *b)
@@ -380,6 +580,7 @@ int main(int argc, char **argv)
         return 2;
     }
     double h = atof(argv[2]), scale = atof(argv[3]), excl = argc > 5 ? atof(argv[5]) : 2;
+    double ball = argc > 6 ? atof(argv[6]) : -1;     /* < 0: the exact offset */
     tg_diag d = {0};
     tg_job *job = tg_job_from_file(argv[1], NULL, 0, &d);
     tg_mesh_options mo = {.tolerance_abs = h / 250 / scale};
@@ -395,8 +596,12 @@ int main(int argc, char **argv)
         if (m->vflags[i] & TG_VERT_SINGULAR)
             sing[ns++] = sv[i];
     }
-    tgrid surf;
+    tgrid surf, rim;
     tgrid_build(&surf, sv, m->nverts, m->tri, m->nfaces, h / 4);
+    uint32_t *rimt = NULL, nrim = ball >= 0 ? rim_segments(m->tri, m->nfaces, &rimt) : 0;
+    if (nrim)
+        tgrid_build(&rim, sv, m->nverts, rimt, nrim, h / 4);
+    double skip = (ball > 0 ? ball : 0) + excl * h;   /* around singular points */
 
     solid s;
     if (read_stl(argv[4], &s)) {
@@ -427,16 +632,29 @@ int main(int argc, char **argv)
             for (int i = 0; i < N; i++) {
                 vec p = {lo.x + ext.x * (i + uniform()) / N, lo.y + ext.y * (j + uniform()) / N,
                          lo.z + ext.z * (k + uniform()) / N};
-                in += tgrid_dist(&surf, p, h / 2, h / 2) < h / 2;
+                if (ball >= 0) {
+                    double dist = tgrid_dist(&surf, p, h / 2, 0);
+                    in += (dist < h / 2 && !nearest_on_rim(&rim, nrim, p, dist, h, 0.01)) ||
+                          near_singular(p, sing, ns, ball);
+                } else {
+                    in += tgrid_dist(&surf, p, h / 2, h / 2) < h / 2;
+                }
                 total++;
             }
     double box = ext.x * ext.y * ext.z, frac = (double)in / total;
     printf("volume_mc: %.6g\nvolume_mc_sigma: %.6g\n", frac * box,
            box * sqrt(frac * (1 - frac) / total));
+    if (getenv("SOLIDCHECK_VOXELS") == NULL || atoi(getenv("SOLIDCHECK_VOXELS"))) {
+        shape a = {&surf, &rim, nrim, sing, ns, h, ball};
+        long vs, ve;
+        voxel_topology(&a, lo, hi, &vs, &ve);
+        printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
+    }
 
     /* the boundary against the exact offset */
     double *devs = malloc(4 * (size_t)(s.nf + 2 * m->nverts + 8) * sizeof *devs);
-    size_t ndev = 0;
+    size_t ndev = 0, nrimdev = 0;
+    double *rims = malloc(4 * (size_t)(s.nf + 8) * sizeof *rims);
     uint32_t step = s.nf / 12000 + 1;
     for (uint32_t f = 0; f < s.nf; f += step) {
         vec a = s.v[s.t[3 * f]], b = s.v[s.t[3 * f + 1]], c = s.v[s.t[3 * f + 2]];
@@ -444,11 +662,20 @@ int main(int argc, char **argv)
                       vmul(vadd(a, vadd(b, c)), 1.0 / 3)};
         for (int q = 0; q < 4; q++) {
             double dist = tgrid_dist(&surf, pts[q], h, 0);
-            if (!near_singular(pts[q], sing, ns, excl * h))
+            if (near_singular(pts[q], sing, ns, skip))
+                continue;
+            if (ball >= 0 && dist < 0.45 * h) {
+                /* on a wall: how far inside the exact rim it stands */
+                double r = tgrid_dist(&rim, pts[q], h, 0);
+                rims[nrimdev++] = sqrt(fmax(0, r * r - dist * dist)) / h;
+            } else if (!(ball >= 0 && nearest_on_rim(&rim, nrim, pts[q], dist, h, 0.05))) {
                 devs[ndev++] = fabs(dist - h / 2) / h;
+            }
         }
     }
     report("dev_out", devs, ndev);
+    if (ball >= 0)
+        report("rim_inset", rims, nrimdev);
 
     tgrid bnd;
     tgrid_build(&bnd, s.v, s.nv, s.t, s.nf, h / 4);
@@ -457,7 +684,7 @@ int main(int argc, char **argv)
     step = m->nverts / 12000 + 1;
     for (uint32_t i = 0; i < m->nverts; i += step) {
         vec n = {m->vnormal[3 * i], m->vnormal[3 * i + 1], m->vnormal[3 * i + 2]};
-        if (vdot(n, n) < 0.5 || near_singular(sv[i], sing, ns, excl * h))
+        if (vdot(n, n) < 0.5 || near_singular(sv[i], sing, ns, skip))
             continue;
         for (int side = -1; side <= 1; side += 2) {
             vec p = vadd(sv[i], vmul(n, side * h / 2));

@@ -49,3 +49,50 @@ admesh_ok() {
     fail "$1" "admesh: backwards $back, disconnected $disc, reversed $rev, degenerate $deg, parts $parts (want $3), volume $vol"
     return 1
 }
+
+# manifold_checks PREFIX STRIP FILE.stl...: each FILE (build/solidcheck's
+# report beside it as FILE.check) through manifold-3d: status NoError, as
+# many parts as shells, genus 1 - euler/2, the volume within 0.5 %; test
+# PREFIX-ID, ID the file's name less .stl and a leading STRIP
+manifold_checks() {
+    local prefix=$1 strip=$2 f id c line st parts genus vol want_g
+    shift 2
+    TG_NPM=$NPM node tests/manifold_check.mjs "$@" >"$TMP/$prefix.out" 2>&1
+    for f in "$@"; do
+        id=$(basename "$f" .stl) c=${f%.stl}.check
+        id=${id#"$strip"}
+        line=$(grep -F "$f " "$TMP/$prefix.out" | head -1)
+        st=$(tr ' ' '\n' <<<"$line" | sed -n 's/^status=//p')
+        parts=$(tr ' ' '\n' <<<"$line" | sed -n 's/^parts=//p')
+        genus=$(tr ' ' '\n' <<<"$line" | sed -n 's/^genus=//p')
+        vol=$(tr ' ' '\n' <<<"$line" | sed -n 's/^volume=//p')
+        want_g=$(calc "1 - $(key euler "$c") / 2")
+        if [ "$st" = NoError ] && [ "$parts" = "$(key shells "$c")" ] && [ "$genus" = "$want_g" ] &&
+            rel_ok "$vol" "$(key volume "$c")" 0.005; then
+            pass "$prefix-$id" "parts $parts, genus $genus, volume $vol"
+        else
+            fail "$prefix-$id" "${line:-no line} (want parts $(key shells "$c"), genus $want_g, volume $(key volume "$c"))"
+        fi
+    done
+}
+
+# cgal_cut TEST STL OUT: OpenSCAD 2021.01 (CGAL) cuts the solid STL with a
+# cube (x, y > 0 away), without a warning or error, into a solid admesh
+# finds clean (no backwards edge, no disconnected facet); OUT.scad, OUT.stl,
+# OUT.log and OUT.admesh are its files
+cgal_cut() {
+    local t=$1 stl=$2 c=$3 back disc
+    printf 'difference() { import("%s"); translate([0, 0, -1000]) cube(2000); }\n' "$stl" >"$c.scad"
+    if ! timeout 900 openscad -o "$c.stl" "$c.scad" >"$c.log" 2>&1 || grep -qE 'WARNING|ERROR' "$c.log"; then
+        fail "$t" "$(grep -m2 -E 'WARNING|ERROR' "$c.log" || tail -2 "$c.log")"
+        return
+    fi
+    admesh -e "$c.stl" >"$c.admesh" 2>&1
+    back=$(admesh_val "Backwards edges" "$c.admesh")
+    disc=$(sed -n 's/^Total disconnected facets *: *\([0-9]*\).*/\1/p' "$c.admesh")
+    if [ "$back" = 0 ] && [ "$disc" = 0 ]; then
+        pass "$t" "$(sed -n 's/.*Volume *: *\([-0-9.e+]*\).*/volume \1/p' "$c.admesh")"
+    else
+        fail "$t" "admesh: backwards $back, disconnected $disc"
+    fi
+}

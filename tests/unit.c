@@ -18,6 +18,7 @@
 #include "lattice.h"
 #include "lex.h"
 #include "out.h"
+#include "pieces.h"
 #include "spec.h"
 #include "toric.h"
 #include "toricgen.h"
@@ -526,6 +527,102 @@ TEST(empty_input_every_entry_point)
     tg_adjacency_free(NULL);
     tg_job_free(NULL);
     tg_shell_free(&(tg_shell){0});
+    tg_pieces pc;
+    memset(&d, 0, sizeof d);
+    CHECK(tg_pieces_build(NULL, &empty, &pc, &d) == -1 && d.set && pc.nlevels == 0);
+    tg_pieces_free(&pc);
+}
+
+typedef struct {
+    uint32_t v[3], piece;
+    int odd;        /* the corners' cyclic order against sorted order */
+} keyed_face;
+
+static int cmp_keyed_face(const void *pa, const void *pb)
+{
+    const keyed_face *a = pa, *b = pb;
+    return memcmp(a->v, b->v, sizeof a->v);
+}
+
+static int cmp_u64(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return (x > y) - (x < y);
+}
+
+/* Whether faces tri[lo..hi) use every directed edge once and its reverse
+ * once: a closed, oriented surface. */
+static int closed_oriented(const uint32_t *tri, uint32_t lo, uint32_t hi)
+{
+    size_t n = 3 * (size_t)(hi - lo);
+    uint64_t *e = malloc(n * sizeof *e), *r = malloc(n * sizeof *r);
+    for (uint32_t f = lo; f < hi; f++)
+        for (int k = 0; k < 3; k++) {
+            uint64_t a = tri[3 * f + k], b = tri[3 * f + (k + 1) % 3];
+            e[3 * (f - lo) + k] = a << 32 | b;
+            r[3 * (f - lo) + k] = b << 32 | a;
+        }
+    qsort(e, n, sizeof *e, cmp_u64);
+    qsort(r, n, sizeof *r, cmp_u64);
+    int ok = !memcmp(e, r, n * sizeof *e);
+    for (size_t i = 1; ok && i < n; i++)
+        ok = e[i] != e[i - 1];
+    free(e);
+    free(r);
+    return ok;
+}
+
+/* The printable union's pieces (pieces.h) of the cross-cap: every slab a
+ * closed oriented surface on non-singular points, the walls two pieces
+ * share the same triangles turned opposite ways (so union() removes them),
+ * levels of growing cut and limit, balls that reach past their cut; the
+ * Moebius strip, without singular points, one level of cut 0. */
+TEST(pieces_are_closed_slabs_with_shared_walls)
+{
+    tg_diag d = {0};
+    tg_mesh_options mo = {.tolerance = 2e-3};
+    tg_job *job = tg_job_from_file("scenes/cross_cap.toric", NULL, 0, &d);
+    CHECK(job && !tg_job_mesh(job, &mo, &d));
+    const tg_mesh *m = tg_job_get_mesh(job);
+    tg_pieces pc;
+    CHECK(!tg_pieces_build(tg_job_surface(job), m, &pc, &d));
+    CHECK(pc.nballs == 2 && pc.nlevels >= 2);
+    for (int i = 0; i < pc.nlevels; i++) {
+        const tg_piece_level *l = &pc.level[i];
+        CHECK(l->limit > 0 && (i == 0 || l->limit > pc.level[i - 1].limit));
+        CHECK(l->aim > 0 && l->reach[0] > 0 && l->reach[1] > 0);
+        CHECK(i == 0 || (l->reach[0] >= pc.level[i - 1].reach[0] && l->reach[1] >= pc.level[i - 1].reach[1]));
+        keyed_face *kf = malloc((size_t)l->nfaces * sizeof *kf);
+        for (uint32_t k = 0; k < l->npieces; k++) {
+            CHECK(closed_oriented(l->tri, l->first[k], l->first[k + 1]));
+            for (uint32_t f = l->first[k]; f < l->first[k + 1]; f++) {
+                const uint32_t *t = &l->tri[3 * f];
+                uint32_t a = t[0], b = t[1], c = t[2], x;
+                CHECK(!(m->vflags[a % m->nverts] & TG_VERT_SINGULAR));
+                int odd = 0;    /* sort the corners, counting swaps */
+                if (a > b) x = a, a = b, b = x, odd ^= 1;
+                if (b > c) x = b, b = c, c = x, odd ^= 1;
+                if (a > b) x = a, a = b, b = x, odd ^= 1;
+                kf[f] = (keyed_face){{a, b, c}, k, odd};
+            }
+        }
+        qsort(kf, l->nfaces, sizeof *kf, cmp_keyed_face);
+        for (uint32_t f = 0; f + 1 < l->nfaces; f++)
+            if (!cmp_keyed_face(&kf[f], &kf[f + 1])) {
+                CHECK(kf[f].piece != kf[f + 1].piece && kf[f].odd != kf[f + 1].odd);
+                CHECK(f + 2 >= l->nfaces || cmp_keyed_face(&kf[f + 1], &kf[f + 2]));
+            }
+        free(kf);
+    }
+    tg_pieces_free(&pc);
+    tg_job_free(job);
+    job = job_of(moebius_spec, 24, 8, &d);
+    CHECK(job && !tg_pieces_build(tg_job_surface(job), tg_job_get_mesh(job), &pc, &d));
+    CHECK(pc.nballs == 0 && pc.nlevels == 1 && pc.level[0].npieces >= 1);
+    for (uint32_t k = 0; k < pc.level[0].npieces; k++)
+        CHECK(closed_oriented(pc.level[0].tri, pc.level[0].first[k], pc.level[0].first[k + 1]));
+    tg_pieces_free(&pc);
+    tg_job_free(job);
 }
 
 /* Exact corner normals point to the same side as their own face, for every
@@ -661,6 +758,7 @@ int main(int argc, char **argv)
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
         T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
+        T(pieces_are_closed_slabs_with_shared_walls),
         T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
     };
     const char *pattern = argc > 1 ? argv[1] : "";
