@@ -328,14 +328,14 @@ static int needs_print(const tg_shell *sh, const tg_thickness *th)
     return sh->kind == TG_SHELL_DISPLAY || th->mesh_dependent;
 }
 
-/* The print mesh at TG_SCAD_PRINT_TOLERANCE and its pieces; -1 when they
- * cannot be made (the library is then written without them). */
-static int print_build(const tg_job *job, tg_mesh **pm, tg_pieces *pc)
+/* The print mesh at TG_SCAD_PRINT_TOLERANCE and its pieces; -1 with d set
+ * when they cannot be made (the library then says why). */
+static int print_build(const tg_job *job, double tol, tg_mesh **pm, tg_pieces *pc, tg_diag *d)
 {
-    tg_mesh_options mo = {.tolerance = TG_SCAD_PRINT_TOLERANCE};
-    tg_diag d = {0};
-    *pm = tg_mesh_build(&job->surf, &mo, &d);
-    return *pm ? tg_pieces_build(&job->surf, *pm, pc, &d) : -1;
+    tg_mesh_options mo = {.tolerance = tol > 0 ? tol : TG_SCAD_PRINT_TOLERANCE,
+                          .max_faces = TG_SCAD_PRINT_MAX_FACES};
+    *pm = tg_mesh_build(&job->surf, &mo, d);
+    return *pm ? tg_pieces_build(&job->surf, *pm, pc, d) : -1;
 }
 
 /* The library with its coarse level, or without one when the coarse mesh
@@ -352,8 +352,9 @@ static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_di
     tg_scad_coarse lod = {c.mesh, &c.shell, &c.th};
     tg_mesh *pm = NULL;
     tg_pieces pc = {0};
-    int print = needs_print(sh, th) && print_build(job, &pm, &pc) == 0;
-    tg_scad_print pr = {pm, &pc};
+    tg_diag pd = {0};
+    int print = needs_print(sh, th), made = print && print_build(job, opt->print_tolerance, &pm, &pc, &pd) == 0;
+    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg};
     int rc = tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL,
                            print ? &pr : NULL, opt, d);
     tg_pieces_free(&pc);

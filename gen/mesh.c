@@ -231,7 +231,8 @@ tg_mesh *tg_mesh_build(const tg_surface *s, const tg_mesh_options *opt, tg_diag 
     tg_mesh *m = NULL;
     if (tg_domain_init(&dm, s, res[0], res[1], uniform && opt->spacing == TG_SPACING_PARAM, d))
         return NULL;
-    if (tg_wmesh_init(&w, &dm, TG_MAX_FACES, d) == 0 && base_faces(&w, &dm) == 0) {
+    uint32_t cap = opt->max_faces > 0 && opt->max_faces < TG_MAX_FACES ? opt->max_faces : TG_MAX_FACES;
+    if (tg_wmesh_init(&w, &dm, cap, d) == 0 && base_faces(&w, &dm) == 0) {
         double tol = 0;
         if (!uniform) {
             double rel = opt->tolerance > 0 ? opt->tolerance

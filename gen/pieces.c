@@ -26,6 +26,10 @@
  * singular point, for a larger ball. */
 static const double AIMS[TG_PIECES_LEVELS] = {0.0025, 0.005, 0.01, 0.02, 0.04, 0.08};
 
+/* A piece's slab is checked for crossings, and taken to be valid, up to
+ * this share of its limit. */
+static const double CHECK_SHARE = 0.9;
+
 /* A level whose balls would reach farther than this share of the diagonal
  * is left out: the cut would be most of the surface. */
 static const double MAX_REACH = 0.25;
@@ -42,6 +46,7 @@ typedef struct {
     double *centre;         /* 3 per ball */
     double *key;            /* 2 per face: its corners' mean uv */
     double *flim;           /* per face: the thickness its own slab is valid to */
+    uint8_t *seed;          /* per vertex: a cut grows from here (singular) */
     uint32_t *vlocal, *alocal;   /* global -> local index, UINT32_MAX: unused */
     uint32_t *verts;        /* local -> global vertex of the current piece */
 } ctx;
@@ -107,6 +112,7 @@ static int find_balls(ctx *c)
             b++;
         if (b < c->nballs)
             continue;
+        c->seed[v] = 1;
         if (c->nballs == TG_PIECES_MAX_BALLS)
             return -1;
         memcpy(&c->centre[3 * c->nballs++], p, 3 * sizeof *p);
@@ -174,6 +180,72 @@ static uint32_t find(uint32_t *up, uint32_t x)
     return x;
 }
 
+/* Joins the vertex sets of the faces whose limit is below t (by shared
+ * vertices) in up, a union-find over the vertices. */
+static void join_low(const ctx *c, double t, uint32_t *up)
+{
+    const tg_mesh *m = c->m;
+    for (uint32_t v = 0; v < m->nverts; v++)
+        up[v] = v;
+    for (uint32_t f = 0; f < m->nfaces; f++)
+        if (c->flim[f] < t)
+            for (int k = 1; k < 3; k++) {
+                uint32_t x = find(up, m->tri[3 * (size_t)f]), y = find(up, m->tri[3 * (size_t)f + k]);
+                up[x > y ? x : y] = x > y ? y : x;
+            }
+}
+
+/* Singular points between the vertices: a pinch point whose parameters are
+ * no mesh vertex's has faces around it that allow no slab even at a
+ * quarter of the thinnest level.  Each group of such faces (by shared
+ * vertices) that holds no singular vertex gets a ball at the centroid of
+ * its lowest face, and its vertices seed the cuts.  Returns 0, or -1 when
+ * there would be more than TG_PIECES_MAX_BALLS balls or no memory. */
+static int find_hidden(ctx *c)
+{
+    const tg_mesh *m = c->m;
+    double t = 0.25 * AIMS[0] * c->diag;
+    uint32_t *up = malloc(((size_t)m->nverts + 1) * sizeof *up), *low = NULL;
+    int rc = -1;
+    if (!up || !(low = malloc(((size_t)m->nverts + 1) * sizeof *low)))
+        goto out;
+    join_low(c, t, up);
+    for (uint32_t v = 0; v < m->nverts; v++)
+        low[v] = UINT32_MAX;    /* per group root: its lowest face */
+    for (uint32_t v = 0; v < m->nverts; v++)
+        if (c->seed[v])
+            low[find(up, v)] = UINT32_MAX - 1;    /* a singular vertex's group */
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        uint32_t r = find(up, m->tri[3 * (size_t)f]);
+        if (c->flim[f] < t && low[r] != UINT32_MAX - 1 &&
+            (low[r] == UINT32_MAX || c->flim[f] < c->flim[low[r]]))
+            low[r] = f;
+    }
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        uint32_t f = low[v];
+        if (find(up, v) != v || f >= UINT32_MAX - 1)
+            continue;
+        if (c->nballs == TG_PIECES_MAX_BALLS)
+            goto out;
+        double *p = &c->centre[3 * c->nballs++];
+        p[0] = p[1] = p[2] = 0;
+        for (int k = 0; k < 3; k++)
+            for (int i = 0; i < 3; i++)
+                p[i] += m->pos[3 * (size_t)m->tri[3 * (size_t)f + k] + i] / 3;
+    }
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        uint32_t r = find(up, m->tri[3 * (size_t)f]);
+        if (c->flim[f] < t && low[r] < UINT32_MAX - 1)
+            for (int k = 0; k < 3; k++)
+                c->seed[m->tri[3 * (size_t)f + k]] = 1;
+    }
+    rc = 0;
+out:
+    free(up);
+    free(low);
+    return rc;
+}
+
 /* The faces kept when aiming at thickness t, in face order, into order:
  * the others are the faces below t that reach a singular vertex through
  * faces below t (by shared vertices), and each sets its nearest ball's
@@ -189,16 +261,9 @@ static uint32_t cut_faces(ctx *c, double t, uint32_t *order, double *reach)
         free(hit);
         return UINT32_MAX;
     }
+    join_low(c, t, up);
     for (uint32_t v = 0; v < m->nverts; v++)
-        up[v] = v;
-    for (uint32_t f = 0; f < m->nfaces; f++)
-        if (c->flim[f] < t)
-            for (int k = 1; k < 3; k++) {
-                uint32_t x = find(up, m->tri[3 * (size_t)f]), y = find(up, m->tri[3 * (size_t)f + k]);
-                up[x > y ? x : y] = x > y ? y : x;
-            }
-    for (uint32_t v = 0; v < m->nverts; v++)
-        if (is_singular(m, v))
+        if (c->seed[v])
             hit[find(up, v)] = 1;
     for (uint32_t b = 0; b < c->nballs; b++)
         reach[b] = 0;
@@ -350,14 +415,16 @@ static int try_piece(ctx *c, const uint32_t *f, uint32_t nf, double target, tg_p
         goto out;   /* not oriented alike: split */
     if ((sh.kind == TG_SHELL_SLAB || sh.kind == TG_SHELL_ONESIDED) &&
         tg_thickness_limits_sampled(c->s, s, &t, &sh, &th) == 0) {
+        /* at its own limit an offset face has no area left, and its walls
+         * touch it: the slab is checked, and valid, a little below */
         double lim = fmin(SAMPLED_MARGIN * th.curvature, th.flip);
-        double h = fmin(lim, target) * (1 - 1e-9);
+        double h = fmin(CHECK_SHARE * lim, target);
         double cell = fmax(h, 2 * sqrt(t.area / nf));
         if (lim > 0 && !slab_crosses(&sh, s, h, cell) && !slab_crosses(&sh, s, h / 4, cell)) {
             uint32_t *tri = malloc(3 * (size_t)sh.nfaces * sizeof *tri);
             rc = tri && add_piece(pc, (map_faces(c, &sh, tri), tri), sh.nfaces) == 0 ? 1 : -1;
             free(tri);
-            pc->limit = fmin(pc->limit, lim);
+            pc->limit = fmin(pc->limit, h);
         }
     }
     tg_shell_free(&sh);
@@ -404,6 +471,24 @@ static int sort_along(const ctx *c, uint32_t *f, uint32_t n)
     return 0;
 }
 
+/* Whether face f, alone and still no valid slab, may join the cut: when it
+ * lies within twice the reach of its nearest ball (a sliver on the cut's
+ * ragged edge), which then reaches over it. */
+static int drop_into_cut(const ctx *c, uint32_t f, tg_piece_level *l)
+{
+    double far = 0, r;
+    uint32_t b = 0;
+    for (int k = 0; k < 3; k++) {
+        uint32_t nb = nearest_ball(c, &c->m->pos[3 * (size_t)c->m->tri[3 * (size_t)f + k]], &r);
+        if (k == 0 || r > far)
+            far = r, b = nb;
+    }
+    if (c->nballs == 0 || !(far <= 2 * l->reach[b]))
+        return 0;
+    l->reach[b] = fmax(l->reach[b], far);
+    return 1;
+}
+
 /* Splits the faces order[0 .. n) into valid pieces, depth first.  Returns
  * 0, 1 when more than TG_PIECES_MAX pieces would be needed, -1 when memory
  * runs out. */
@@ -418,7 +503,7 @@ static int split_all(ctx *c, uint32_t *order, uint32_t n, double target, tg_piec
         int r = try_piece(c, order + a, b - a, target, pc);
         if (r < 0)
             return -1;
-        if (r == 1)
+        if (r == 1 || (b - a == 1 && drop_into_cut(c, order[a], pc)))
             continue;
         if (b - a < 2 || pc->npieces + (uint32_t)top + 3 > TG_PIECES_MAX || top + 2 >= STACK)
             return 1;
@@ -458,7 +543,7 @@ static double diagonal(const tg_mesh *m)
 }
 
 /* One level aiming at thickness t: the pieces into *l.  Returns
- * split_all's code, 1 when nothing is left after the cut or the balls
+ * split_all's code, 2 when nothing is left after the cut or the balls
  * would reach too far. */
 static int build_at(ctx *c, double t, uint32_t *order, tg_piece_level *l)
 {
@@ -476,8 +561,8 @@ static int build_at(ctx *c, double t, uint32_t *order, tg_piece_level *l)
         return -1;
     for (uint32_t b = 0; b < c->nballs; b++)
         if (l->reach[b] > MAX_REACH * c->diag)
-            return 1;
-    return n ? split_all(c, order, n, check, l) : 1;
+            return 2;
+    return n ? split_all(c, order, n, check, l) : 2;
 }
 
 /* Every level whose limit is above the last one's; the first that falls
@@ -485,7 +570,7 @@ static int build_at(ctx *c, double t, uint32_t *order, tg_piece_level *l)
  * singular point, so no larger cut can help). */
 static int build_levels(ctx *c, uint32_t *order, tg_pieces *pc, tg_diag *d)
 {
-    int first = c->nballs ? 0 : TG_PIECES_LEVELS - 1;
+    int first = c->nballs ? 0 : TG_PIECES_LEVELS - 1, why = 0;
     for (int i = first; i < TG_PIECES_LEVELS; i++) {
         tg_piece_level *l = &pc->level[pc->nlevels];
         int rc = build_at(c, AIMS[i] * c->diag, order, l);
@@ -495,21 +580,28 @@ static int build_levels(ctx *c, uint32_t *order, tg_pieces *pc, tg_diag *d)
             return -1;
         }
         if (rc != 0 || (pc->nlevels && !(l->limit > pc->level[pc->nlevels - 1].limit))) {
+            why = why ? why : rc;
             level_free(l);
             continue;
         }
         pc->nlevels++;
-        if (l->limit < l->aim * (1 - 1e-9))
+        if (l->limit < CHECK_SHARE * l->aim * (1 - 1e-9))
             break;
     }
-    if (pc->nlevels == 0)
-        tg_diag_plain(d, "pieces: the surface needs more than %d pieces", TG_PIECES_MAX);
+    if (pc->nlevels == 0 && why == 2)
+        tg_diag_plain(d, "where no slab is valid even at %g of its size, the surface reaches "
+                         "farther than %g of its size from a singular point (a whole curve of "
+                         "them, or bending that never eases)", AIMS[0], MAX_REACH);
+    else if (pc->nlevels == 0)
+        tg_diag_plain(d, "no slab of a piece of it is valid even at %g of its size, however "
+                         "small the pieces (at most %d): it folds or bends sharply along a "
+                         "curve, not only at singular points", AIMS[0], TG_PIECES_MAX);
     return pc->nlevels ? 0 : -1;
 }
 
 int tg_pieces_build(const tg_surface *s, const tg_mesh *m, tg_pieces *pc, tg_diag *d)
 {
-    ctx c = {s, m, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL};
+    ctx c = {0};
     uint32_t *order = NULL;
     int rc = -1;
     memset(pc, 0, sizeof *pc);
@@ -517,14 +609,15 @@ int tg_pieces_build(const tg_surface *s, const tg_mesh *m, tg_pieces *pc, tg_dia
         tg_diag_plain(d, "pieces: empty mesh");
         return -1;
     }
-    c.diag = diagonal(m);
+    c.s = s, c.m = m, c.diag = diagonal(m);
     c.key = malloc(2 * (size_t)m->nfaces * sizeof *c.key);
     c.flim = malloc((size_t)m->nfaces * sizeof *c.flim);
+    c.seed = calloc((size_t)m->nverts + 1, 1);
     c.vlocal = malloc((size_t)m->nverts * sizeof *c.vlocal);
     c.alocal = malloc(((size_t)m->nattrs + 1) * sizeof *c.alocal);
     c.verts = malloc((size_t)m->nverts * sizeof *c.verts);
     order = malloc((size_t)m->nfaces * sizeof *order);
-    if (!c.key || !c.flim || !c.vlocal || !c.alocal || !c.verts || !order) {
+    if (!c.key || !c.flim || !c.seed || !c.vlocal || !c.alocal || !c.verts || !order) {
         tg_diag_plain(d, "pieces: out of memory");
         goto out;
     }
@@ -537,6 +630,11 @@ int tg_pieces_build(const tg_surface *s, const tg_mesh *m, tg_pieces *pc, tg_dia
     }
     face_keys(&c);
     face_limits(&c);
+    if (find_hidden(&c) != 0) {
+        tg_diag_plain(d, "more than %d singular points (pinch points between the mesh's "
+                         "vertices count too)", TG_PIECES_MAX_BALLS);
+        goto out;
+    }
     rc = build_levels(&c, order, pc, d);
     if (rc == 0) {
         pc->nballs = c.nballs, pc->centre = c.centre;
@@ -546,6 +644,7 @@ out:
     free(c.centre);
     free(c.key);
     free(c.flim);
+    free(c.seed);
     free(c.vlocal);
     free(c.alocal);
     free(c.verts);

@@ -230,6 +230,8 @@ typedef struct {
                                PARAM is refused for adaptive meshes and for the
                                standard structure's polygon domain, whose rings
                                are even in the polygon's coordinates anyway */
+    uint32_t max_faces;     /* adaptive: refused beyond this many triangles
+                               (0: TG_MAX_FACES) */
 } tg_mesh_options;
 
 enum { TG_SPACING_ARC = 0, TG_SPACING_PARAM = 1 };
@@ -434,6 +436,8 @@ typedef struct {
     const char *spec_path;  /* named in generated headers (file name only);
                                tg_job_write: NULL means the job's spec */
     int solid;              /* TG_SOLID_*: which solid stl and pov --thickness make */
+    double print_tolerance; /* scad: the printable union's chord error, relative
+                               to the size (0: TG_SCAD_PRINT_TOLERANCE) */
 } tg_write_options;
 
 /* The printable solid at a thickness h:
@@ -502,9 +506,13 @@ typedef struct {
 typedef struct tg_pieces tg_pieces;
 typedef struct {
     const tg_mesh *mesh;
-    const tg_pieces *pieces;
+    const tg_pieces *pieces;    /* NULL: none could be made, for the reason why */
+    const char *why;
 } tg_scad_print;
 #define TG_SCAD_PRINT_TOLERANCE 3e-4
+/* ... refused beyond this many triangles (the union would be slow in
+ * OpenSCAD, and the pieces slow to cut) */
+#define TG_SCAD_PRINT_MAX_FACES 100000
 
 /* OpenSCAD library: module toric_NAME(scale, thickness[, drain]), function
  * toric_NAME_vnf (BOSL2 VNF), toric_NAME_max_thickness; with coarse (may

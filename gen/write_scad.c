@@ -541,14 +541,14 @@ static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const 
 {
     tg_out_printf(o, "\n// ---- Printable solid: toric_%s_print(scale, thickness, ball) ----\n"
                      "// No offset of the whole surface is a solid here, so the printable solid is a\n"
-                     "// union(): a mesh of the surface (%lu triangles, chord error %g of its size)\n"
+                     "// union(): a mesh of the surface (%lu triangles, chord error %.2g of its size)\n"
                      "// cut into pieces whose own slabs (sheets at +-thickness/2, flat walls on\n"
                      "// their rims) are each a valid solid, crossing sheets in different pieces,\n"
                      "// and a ball at each singular point (%lu) holding every point within\n"
                      "// thickness/2 of the faces cut away around it (those whose slab would not\n"
                      "// be valid at the level's thickness).  Levels trade ball size for\n"
                      "// thickness; the first whose limit exceeds the thickness is used:\n",
-                  id, (unsigned long)m->nfaces, TG_SCAD_PRINT_TOLERANCE, (unsigned long)pc->nballs);
+                  id, (unsigned long)m->nfaces, m->tolerance, (unsigned long)pc->nballs);
     for (int i = 0; i < pc->nlevels; i++) {
         const tg_piece_level *l = &pc->level[i];
         double r = 0;
@@ -633,8 +633,9 @@ static double print_thickness(const tg_pieces *pc, double sc, double h)
 int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
                   const tg_topology *t, const tg_shell *sh,
                   const tg_thickness *th, const tg_scad_coarse *coarse,
-                  const tg_scad_print *print, const tg_write_options *opt, tg_diag *d)
+                  const tg_scad_print *asked, const tg_write_options *opt, tg_diag *d)
 {
+    const tg_scad_print *print = asked && asked->pieces ? asked : NULL;
     scad_parts parts = {s, t, sh, th, coarse, print, opt->spec_path};
     char id[TG_NAME_LEN];
     double lim = th->limit, sc, h;
@@ -647,6 +648,13 @@ int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
         return -1;
     tg_ident(id, sizeof id, "", s->name);
     put_header(o, &parts, id, sc, h);
+    if (asked && !print) {
+        tg_out_str(o, "// No printable union in this library: ");
+        put_plain(o, asked->why ? asked->why : "it could not be made");
+        tg_out_printf(o, ".\n// `toricgen stl %s --thickness H` writes the offset solid instead (every point\n"
+                         "// within H/2 of the surface), `toricgen scad --solid offset` a library of it.\n",
+                      base_name(opt->spec_path));
+    }
     put_code(o, id, sh, lim, sc, h, print != NULL);
     tg_buf *b = malloc(sizeof *b);
     if (!b) {

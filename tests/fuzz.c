@@ -230,6 +230,9 @@ static void write_one(tg_job *job, tg_format format, const tg_write_options *wo)
 static void write_all(tg_job *job)
 {
     tg_write_options wo = tg_write_defaults();
+    /* a coarse printable union: at its own tolerance it takes seconds
+     * (tests/print.sh checks those) */
+    wo.print_tolerance = 1e-2;
     write_one(job, TG_FORMAT_INFO, &wo);
     write_one(job, TG_FORMAT_OBJ, &wo);
     write_one(job, TG_FORMAT_STL, &wo);

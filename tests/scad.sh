@@ -300,7 +300,9 @@ else
     pass stl-rejects-beyond-limit
 fi
 if [ -f scenes/cross_cap.toric ]; then
-    grep -q "NOT PRINTABLE" lib/cross_cap.scad && pass scad-cross-cap-note || fail scad-cross-cap-note "no note in lib/cross_cap.scad"
+    grep -q "^// PRINTABLE AS A UNION: no single offset of this surface is a solid" lib/cross_cap.scad &&
+        grep -q "^        toric_cross_cap_print(scale, thickness);" lib/cross_cap.scad &&
+        pass scad-cross-cap-note || fail scad-cross-cap-note "no note or hand-over in lib/cross_cap.scad"
     if $TG stl scenes/cross_cap.toric --scale 20 --thickness 0.01 -o "$TMP/cc.stl" 2>"$TMP/cc.err"; then
         fail stl-cross-cap-refused "wrote a solid of a self-crossing surface"
     else

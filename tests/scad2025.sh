@@ -287,12 +287,14 @@ T_LAST=${EPOCHREALTIME/[.,]/}   # the surfaces timed themselves
 for n in $SOLIDS2025; do [ -f "$TMP/surface-$n.out" ] && cat "$TMP/surface-$n.out"; done
 
 # the module's own assert stops OpenSCAD 2025 too: no STL beyond the limit
-# (the cone: its assert comes before any point is computed)
+# (the cone: its assert comes before any point is computed; beyond its
+# shell's limit, which its apex keeps small, the module hands over to the
+# printable union, so the limit is that one's)
 if want openscad2025-assert-beyond-limit && [ -f "$TMP/cone.info" ]; then
-    L=$(calc "$SCALE * $(key max_thickness "$TMP/cone.info")")
+    L=$(calc "$SCALE * $(sed -n 's/^toric_cone_print_max_thickness = \(.*\);/\1/p' lib/cone.scad)")
     printf 'use <%s/lib/cone.scad>\ntoric_cone(scale = %s, thickness = %s);\n' "$PWD" "$SCALE" "$(calc "1.01 * $L")" >"$TMP/over.scad"
     if node tests/openscad2025.mjs "$TMP/over.scad" "$TMP/over.stl" --backend=Manifold >"$TMP/over.log" 2>&1 ||
-        [ -e "$TMP/over.stl" ] || ! grep -q "outside the safe range" "$TMP/over.log"; then
+        [ -e "$TMP/over.stl" ] || ! grep -q "is outside the range 0 < thickness <" "$TMP/over.log"; then
         fail openscad2025-assert-beyond-limit "$(grep -m2 -E 'ERROR|WARNING' "$TMP/over.log" | tr '\n' ' ')"
     else
         pass openscad2025-assert-beyond-limit

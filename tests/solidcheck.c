@@ -42,7 +42,8 @@
  * within BALL + EXCLUDE * h of a singular point.
  * SOLIDCHECK_VOXELS=0 leaves out the grid count (voxel_shells,
  * voxel_euler: shells and Euler characteristic of the sampled shape on
- * cells of h/4, or h/SOLIDCHECK_CELLS). */
+ * cells of h/4 and h/6, or h/SOLIDCHECK_CELLS and 1.5 times finer, where
+ * both agree; voxel_ambiguous with both counts where they do not). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -505,9 +506,9 @@ static long cubical_euler(const uint8_t *occ, const int n[3])
 /* Shells (boundary components: pairs of a solid and an empty component
  * that touch) and Euler characteristic (2 chi of the solid) of the shape
  * sampled on a grid of cells about h/4 across. */
-static void voxel_topology(const shape *a, vec lo, vec hi, long *shells, long *euler)
+static void voxel_topology(const shape *a, vec lo, vec hi, double cells, long *shells, long *euler)
 {
-    double g = a->h / (getenv("SOLIDCHECK_CELLS") ? atof(getenv("SOLIDCHECK_CELLS")) : 4);
+    double g = a->h / cells;
     int n[3];
     vec ext;
     for (;;) {
@@ -645,10 +646,19 @@ int main(int argc, char **argv)
     printf("volume_mc: %.6g\nvolume_mc_sigma: %.6g\n", frac * box,
            box * sqrt(frac * (1 - frac) / total));
     if (getenv("SOLIDCHECK_VOXELS") == NULL || atoi(getenv("SOLIDCHECK_VOXELS"))) {
+        /* at two cell sizes: where a feature is about as thin as a cell
+         * (a ball nearly tangent to a cavity's wall), they can disagree,
+         * and then the sampled count is no reference */
         shape a = {&surf, &rim, nrim, sing, ns, h, ball};
-        long vs, ve;
-        voxel_topology(&a, lo, hi, &vs, &ve);
-        printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
+        long vs, ve, ws, we;
+        double cells = getenv("SOLIDCHECK_CELLS") ? atof(getenv("SOLIDCHECK_CELLS")) : 4;
+        voxel_topology(&a, lo, hi, cells, &vs, &ve);
+        voxel_topology(&a, lo, hi, 1.5 * cells, &ws, &we);
+        if (vs == ws && ve == we)
+            printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
+        else
+            printf("voxel_ambiguous: %ld %ld at h/%g, %ld %ld at h/%g\n", vs, ve, cells, ws, we,
+                   1.5 * cells);
     }
 
     /* the boundary against the exact offset */
