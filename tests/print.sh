@@ -102,7 +102,8 @@ one_thickness() {
     else
         fail "print-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c"), crossing pairs $(key self_intersections "$c") (sampled: $1 shells, euler $2; want 0 crossing)"
     fi
-    v=$(admesh_ok "print-admesh-$n-$k" "$stl" "$1") && pass "print-admesh-$n-$k" "$1 parts, volume $v"
+    v=$(admesh_ok "print-admesh-$n-$k" "$stl" "$(key shells "$c")") &&
+        pass "print-admesh-$n-$k" "$(key shells "$c") parts, volume $v"
     v=$(key volume "$c") mc=$(key volume_mc "$c")
     if rel_ok "$v" "$mc" 0.03; then
         pass "print-volume-$n-$k" "$v, Monte Carlo $mc +- $(key volume_mc_sigma "$c")"

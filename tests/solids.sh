@@ -46,7 +46,8 @@ admesh_ok() {
         echo "$vol"
         return 0
     fi
-    fail "$1" "admesh: backwards $back, disconnected $disc, reversed $rev, degenerate $deg, parts $parts (want $3), volume $vol"
+    # to stderr: callers take stdout (the volume) by command substitution
+    fail "$1" "admesh: backwards $back, disconnected $disc, reversed $rev, degenerate $deg, parts $parts (want $3), volume $vol" >&2
     return 1
 }
 
