@@ -330,14 +330,12 @@ size_t tg_dtoa(double x, char buf[TG_DTOA_BUF])
     return (size_t)(p - buf);
 }
 
-/* See dtoa.h. */
+/* See dtoa.h.  The digits go straight to their place, counted first: no
+ * scratch copy (a memcpy of unknown length costs more than the digits). */
 size_t tg_utoa(uint32_t x, char buf[16])
 {
-    char tmp[12];
-    char *end = tmp + sizeof tmp;
-    char *d = put_u32_back(end, x);
-    size_t n = (size_t)(end - d);
-    memcpy(buf, d, n);
+    size_t n = x ? (size_t)count_digits(x) : 1;
+    put_u32_back(buf + n, x);
     buf[n] = '\0';
     return n;
 }

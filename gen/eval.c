@@ -276,7 +276,7 @@ static void normal_numerator(const double X[4], const double Xu[4], const double
  * largest component). */
 static int unit_or_zero(double n[3], double scale)
 {
-    double m = fmax(fabs(n[0]), fmax(fabs(n[1]), fabs(n[2])));
+    double m = tg_fmax(fabs(n[0]), tg_fmax(fabs(n[1]), fabs(n[2])));
     if (!(m > 0) || !isfinite(m)) {
         n[0] = n[1] = n[2] = 0;
         return 0;

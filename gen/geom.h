@@ -27,11 +27,25 @@ static inline void sub3(const double a[3], const double b[3], double c[3])
     c[2] = a[2] - b[2];
 }
 
+/* fmin and fmax, inline: libm's are calls, and the mesh loops (lengths,
+ * bounding boxes) make millions.  The same result for every input: a NaN
+ * argument gives the other one, and equal ones (+0, -0) the first, as
+ * glibc's do. */
+static inline double tg_fmin(double a, double b)
+{
+    return a <= b || b != b ? a : b;
+}
+
+static inline double tg_fmax(double a, double b)
+{
+    return a >= b || b != b ? a : b;
+}
+
 /* Length of a, without underflow or overflow for tiny or huge vectors
  * (where the squares would leave the range of a double). */
 static inline double norm3(const double a[3])
 {
-    double m = fmax(fabs(a[0]), fmax(fabs(a[1]), fabs(a[2])));
+    double m = tg_fmax(fabs(a[0]), tg_fmax(fabs(a[1]), fabs(a[2])));
     if (m > 1e-150 && m < 1e150)
         return sqrt(dot3(a, a));
     if (!(m > 0) || !isfinite(m))

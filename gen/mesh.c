@@ -127,8 +127,8 @@ static double bbox_diagonal(const tg_wmesh *w)
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < w->nv; v++)
         for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], w->pos[3 * (size_t)v + k]);
-            hi[k] = fmax(hi[k], w->pos[3 * (size_t)v + k]);
+            lo[k] = tg_fmin(lo[k], w->pos[3 * (size_t)v + k]);
+            hi[k] = tg_fmax(hi[k], w->pos[3 * (size_t)v + k]);
         }
     double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
     return w->nv ? norm3(e) : 0;
@@ -179,8 +179,8 @@ static int refuse_degenerate(const tg_mesh *m, const tg_surface *s, tg_diag *d)
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < m->nverts; v++)
         for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], m->pos[3 * (size_t)v + k]);
-            hi[k] = fmax(hi[k], m->pos[3 * (size_t)v + k]);
+            lo[k] = tg_fmin(lo[k], m->pos[3 * (size_t)v + k]);
+            hi[k] = tg_fmax(hi[k], m->pos[3 * (size_t)v + k]);
         }
     double ext[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}, diag = norm3(ext);
     uint32_t bad = 0, first = 0;

@@ -74,35 +74,10 @@ void tg_buf_flush(tg_buf *b)
     b->n = 0;
 }
 
-/* Room for `need` more bytes. */
-static void room(tg_buf *b, size_t need)
+void tg_buf_large(tg_buf *b, const char *s, size_t n)
 {
-    if (b->n + need > sizeof b->b)
-        tg_buf_flush(b);
-}
-
-void tg_buf_double(tg_buf *b, double x)
-{
-    room(b, TG_DTOA_BUF);
-    b->n += tg_dtoa(x, b->b + b->n);
-}
-
-void tg_buf_u32(tg_buf *b, uint32_t x)
-{
-    room(b, 16);
-    b->n += tg_utoa(x, b->b + b->n);
-}
-
-void tg_buf_bytes(tg_buf *b, const char *s, size_t n)
-{
-    if (n > sizeof b->b) {
-        tg_buf_flush(b);
-        tg_out_bytes(b->o, s, n);
-        return;
-    }
-    room(b, n);
-    memcpy(b->b + b->n, s, n);
-    b->n += n;
+    tg_buf_flush(b);
+    tg_out_bytes(b->o, s, n);
 }
 
 void tg_ident(char *buf, size_t size, const char *prefix, const char *name)

@@ -5,7 +5,9 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
+#include "dtoa.h"
 #include "toricgen.h"
 
 void tg_out_bytes(tg_out *o, const void *data, size_t len);
@@ -35,15 +37,39 @@ static inline void tg_buf_init(tg_buf *b, tg_out *o)
     b->n = 0;
 }
 void tg_buf_flush(tg_buf *b);
-void tg_buf_double(tg_buf *b, double x);
-void tg_buf_u32(tg_buf *b, uint32_t x);
-void tg_buf_bytes(tg_buf *b, const char *s, size_t n);
+/* Writes s[n] for n larger than the buffer: flush, then straight to o. */
+void tg_buf_large(tg_buf *b, const char *s, size_t n);
+
+/* The next free byte, with room for `need` more (flushes when they would
+ * not fit).  Inline, like the appends below: the writers call them once
+ * per number or punctuation, where a call and a memcpy of unknown length
+ * cost more than the copy itself. */
+static inline char *tg_buf_room(tg_buf *b, size_t need)
+{
+    if (b->n + need > sizeof b->b)
+        tg_buf_flush(b);
+    return b->b + b->n;
+}
+static inline void tg_buf_bytes(tg_buf *b, const char *s, size_t n)
+{
+    if (n > sizeof b->b) {
+        tg_buf_large(b, s, n);
+        return;
+    }
+    memcpy(tg_buf_room(b, n), s, n);
+    b->n += n;
+}
+static inline void tg_buf_double(tg_buf *b, double x)
+{
+    b->n += tg_dtoa(x, tg_buf_room(b, TG_DTOA_BUF));
+}
+static inline void tg_buf_u32(tg_buf *b, uint32_t x)
+{
+    b->n += tg_utoa(x, tg_buf_room(b, 16));
+}
 static inline void tg_buf_str(tg_buf *b, const char *s)
 {
-    size_t n = 0;
-    while (s[n])
-        n++;
-    tg_buf_bytes(b, s, n);
+    tg_buf_bytes(b, s, strlen(s));
 }
 
 /* prefix + name with every character that cannot appear in an OpenSCAD or

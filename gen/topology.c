@@ -18,8 +18,8 @@ static void measures(const tg_mesh *m, tg_topology *t)
     }
     for (uint32_t v = 0; v < m->nverts; v++) {
         for (int k = 0; k < 3; k++) {
-            t->bbox[k] = fmin(t->bbox[k], m->pos[3 * v + k]);
-            t->bbox[k + 3] = fmax(t->bbox[k + 3], m->pos[3 * v + k]);
+            t->bbox[k] = tg_fmin(t->bbox[k], m->pos[3 * v + k]);
+            t->bbox[k + 3] = tg_fmax(t->bbox[k + 3], m->pos[3 * v + k]);
         }
         t->singular_vertices += m->vflags && (m->vflags[v] & TG_VERT_SINGULAR);
     }
