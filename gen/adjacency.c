@@ -9,48 +9,77 @@
 #include "stats.h"
 #include "toricgen.h"
 
-/* Stable counting sort of src into dst by key(src[i]) in 0 .. nkeys-1. */
-static int counting_sort(const tg_edge_use *src, tg_edge_use *dst, size_t n,
-                         uint32_t nkeys, int by_lo)
+/* Edge k of face f (from corner k to corner k + 1) as a use. */
+static tg_edge_use use_of(const tg_mesh *m, uint32_t f, uint32_t k)
 {
-    size_t *count = tg_big_alloc(((size_t)nkeys + 1) * sizeof *count);
-    if (!count)
-        return -1;
-    for (size_t i = 0; i < n; i++)
-        count[(by_lo ? src[i].lo : src[i].hi) + 1]++;
-    for (uint32_t k = 0; k < nkeys; k++)
-        count[k + 1] += count[k];
-    for (size_t i = 0; i < n; i++)
-        dst[count[by_lo ? src[i].lo : src[i].hi]++] = src[i];
-    tg_big_free(count);
-    return 0;
+    uint32_t p = m->tri[3 * (size_t)f + k], q = m->tri[3 * (size_t)f + (k + 1) % 3];
+    tg_edge_use u = {p < q ? p : q, p < q ? q : p, f, k};
+    return u;
 }
 
-/* Edge uses in (face, corner) order, then sorted by hi and (stably) by lo:
- * a two-pass radix sort, linear in the mesh size. */
+/* Order within one lo: by hi, then face and corner. */
+static int cmp_use(const void *pa, const void *pb)
+{
+    const tg_edge_use *a = pa, *b = pb;
+    if (a->hi != b->hi)
+        return a->hi < b->hi ? -1 : 1;
+    if (a->face != b->face)
+        return a->face < b->face ? -1 : 1;
+    return (a->corner > b->corner) - (a->corner < b->corner);
+}
+
+/* Sorts the n uses of one lo, which arrive in (face, corner) order, by hi,
+ * keeping that order among equal ones.  A run is a vertex's edges to
+ * higher vertices, a handful but at a pole or a fan centre: insertion
+ * sort, qsort (on the whole key, the same order) for the long ones. */
+static void sort_run(tg_edge_use *u, size_t n)
+{
+    if (n > 32) {
+        qsort(u, n, sizeof *u, cmp_use);
+        return;
+    }
+    for (size_t i = 1; i < n; i++) {
+        tg_edge_use x = u[i];
+        size_t j = i;
+        for (; j > 0 && u[j - 1].hi > x.hi; j--)
+            u[j] = u[j - 1];
+        u[j] = x;
+    }
+}
+
+/* Every edge use, sorted by (lo, hi, face, corner): a counting sort by lo
+ * straight from the faces (uses come in face order, so each lo's run is in
+ * (face, corner) order), then each run by hi.  One pass over the faces to
+ * count, one to place, and no second array of uses: the radix sort by hi
+ * and then lo that this replaces wrote them twice more. */
 static tg_edge_use *sorted_uses(const tg_mesh *m)
 {
     size_t n = (size_t)m->nfaces * 3;
-    tg_edge_use *a = tg_big_alloc((n ? n : 1) * sizeof *a), *b = tg_big_alloc((n ? n : 1) * sizeof *b);
-    if (!a || !b)
-        goto fail;
+    tg_edge_use *a = tg_big_alloc((n ? n : 1) * sizeof *a);
+    uint32_t *start = tg_big_alloc(((size_t)m->nverts + 1) * sizeof *start);
+    if (!a || !start) {
+        tg_big_free(a);
+        tg_big_free(start);
+        return NULL;
+    }
+    for (uint32_t f = 0; f < m->nfaces; f++)
+        for (uint32_t k = 0; k < 3; k++)
+            start[use_of(m, f, k).lo + 1]++;
+    for (uint32_t v = 0; v < m->nverts; v++)
+        start[v + 1] += start[v];
     for (uint32_t f = 0; f < m->nfaces; f++)
         for (uint32_t k = 0; k < 3; k++) {
-            uint32_t p = m->tri[3 * f + k], q = m->tri[3 * f + (k + 1) % 3];
-            tg_edge_use *u = &a[3 * (size_t)f + k];
-            u->lo = p < q ? p : q;
-            u->hi = p < q ? q : p;
-            u->face = f;
-            u->corner = k;
+            tg_edge_use u = use_of(m, f, k);
+            a[start[u.lo]++] = u;
         }
-    if (counting_sort(a, b, n, m->nverts, 0) || counting_sort(b, a, n, m->nverts, 1))
-        goto fail;
-    tg_big_free(b);
+    /* start[v] is now the end of v's run, the start of v + 1's */
+    uint32_t from = 0;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        sort_run(a + from, start[v] - from);
+        from = start[v];
+    }
+    tg_big_free(start);
     return a;
-fail:
-    tg_big_free(a);
-    tg_big_free(b);
-    return NULL;
 }
 
 tg_adjacency *tg_adjacency_build(const tg_mesh *m)

@@ -268,11 +268,11 @@ static void make_vertices(builder *b)
 static int settle_poles(builder *b)
 {
     tg_mesh *m = b->m;
-    double *sum = calloc(3 * (size_t)m->nverts + 3, sizeof *sum);
-    double *dev = calloc((size_t)m->nverts + 1, sizeof *dev);
+    double *sum = tg_big_alloc((3 * (size_t)m->nverts + 3) * sizeof *sum);
+    double *dev = tg_big_alloc(((size_t)m->nverts + 1) * sizeof *dev);
     if (!sum || !dev) {
-        free(sum);
-        free(dev);
+        tg_big_free(sum);
+        tg_big_free(dev);
         return -1;
     }
     for (int pass = 0; pass < 3; pass++)
@@ -295,8 +295,8 @@ static int settle_poles(builder *b)
     for (uint32_t v = 0; v < m->nverts; v++)
         if ((m->vflags[v] & TG_VERT_COLLAPSED) && !(norm3(&sum[3 * (size_t)v]) > 0 && dev[v] < 1e-7))
             m->vflags[v] |= TG_VERT_SINGULAR;
-    free(sum);
-    free(dev);
+    tg_big_free(sum);
+    tg_big_free(dev);
     return 0;
 }
 
@@ -329,7 +329,7 @@ static int patch_missing_normals(builder *b)
  * keeping the order of the others. */
 static int compact_attrs(tg_mesh *m)
 {
-    uint32_t *map = malloc((m->nattrs ? m->nattrs : 1) * sizeof *map), k = 0;
+    uint32_t *map = tg_big_alloc((m->nattrs ? m->nattrs : 1) * sizeof *map), k = 0;
     if (!map)
         return -1;
     for (uint32_t a = 0; a < m->nattrs; a++)
@@ -347,7 +347,7 @@ static int compact_attrs(tg_mesh *m)
     for (size_t c = 0; c < 3 * (size_t)m->nfaces; c++)
         m->tri_attr[c] = map[m->tri_attr[c]];
     m->nattrs = k;
-    free(map);
+    tg_big_free(map);
     return 0;
 }
 

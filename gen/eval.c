@@ -495,11 +495,11 @@ static void affine2(const tg_jet *j, const double p[3], const double pu[3], cons
 /* In an orthonormal tangent frame (p_u = a e1, p_v = b e1 + c e2) the shape
  * operator is symmetric and its eigenvalues come without the sqrt(H^2 - K)
  * cancellation that costs half the digits at umbilics (sphere, pear poles). */
-int tg_surface_curvatures_c(const tg_surface *s, const double q[2], int copy, double *k1,
-                            double *k2)
+int tg_surface_curvatures_n(const tg_surface *s, const double q[2], int copy, double *k1,
+                            double *k2, double n[3])
 {
     tg_jet j;
-    double p[3], pu[3], pv[3], puu[3], puv[3], pvv[3], n[3], w;
+    double p[3], pu[3], pv[3], puu[3], puv[3], pvv[3], w;
     jet(s, q, copy, 2, &j, &w);
     if (!finite_point(j.X, w) || !normal_of_jet(&j, n))
         return 0;
@@ -522,6 +522,13 @@ int tg_surface_curvatures_c(const tg_surface *s, const double q[2], int copy, do
     *k1 = mid - rad;
     *k2 = mid + rad;
     return isfinite(*k1) && isfinite(*k2);
+}
+
+int tg_surface_curvatures_c(const tg_surface *s, const double q[2], int copy, double *k1,
+                            double *k2)
+{
+    double n[3];
+    return tg_surface_curvatures_n(s, q, copy, k1, k2, n);
 }
 
 int tg_surface_curvatures(const tg_surface *s, const double q[2], double *k1, double *k2)

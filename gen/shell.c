@@ -1,9 +1,12 @@
 /* shell.c - thickened solids from a surface mesh (limits: thickness.c).
  *
  * Everything follows from the face list and the per-corner normals: no
- * point is ever welded or compared by position. */
+ * point is ever welded or compared by position.  Its arrays, several
+ * times the mesh's size, are tg_big_alloc'ed: huge pages, so filling them
+ * does not fault once per 4 KiB. */
 #include "shell.h"
 
+#include "bigmem.h"
 #include "diag.h"
 #include "geom.h"
 #include "stats.h"
@@ -113,8 +116,8 @@ static void offset_dirs(const tg_mesh *m, const double *ref, double *u)
 
 void tg_shell_free(tg_shell *sh)
 {
-    free(sh->dir);
-    free(sh->tri);
+    tg_big_free(sh->dir);
+    tg_big_free(sh->tri);
     memset(sh, 0, sizeof *sh);
 }
 
@@ -199,7 +202,7 @@ static int sort_walls(tg_shell *sh, const uint32_t *keys)
 /* Face-order key (3 * face + corner) of each boundary edge, in edge order. */
 static uint32_t *wall_keys(const tg_adjacency *adj, uint32_t *count)
 {
-    uint32_t *k = malloc(((size_t)adj->nedges + 1) * sizeof *k), nk = 0;
+    uint32_t *k = tg_big_alloc(((size_t)adj->nedges + 1) * sizeof *k), nk = 0;
     if (!k)
         return NULL;
     for (uint32_t e = 0; e < adj->nedges; e++)
@@ -237,7 +240,7 @@ static int check_faces(const tg_mesh *m, tg_diag *d)
 static signed char *make_sides(const tg_mesh *m, const double *ref, size_t *minus)
 {
     size_t n = (size_t)m->nfaces * 3;
-    signed char *s = malloc(n);
+    signed char *s = tg_big_alloc(n);
     *minus = 0;
     if (!s)
         return NULL;
@@ -278,8 +281,8 @@ int tg_shell_build(const tg_mesh *m, const tg_adjacency *adj, const tg_topology 
     tg_stage_ran(TG_STAGE_SHELL);
     if (check_faces(m, d) != 0)
         return -1;
-    ref = malloc((size_t)m->nverts * 3 * sizeof *ref);
-    u = malloc((size_t)m->nverts * 3 * sizeof *u);
+    ref = tg_big_alloc((size_t)m->nverts * 3 * sizeof *ref);
+    u = tg_big_alloc((size_t)m->nverts * 3 * sizeof *u);
     if (!ref || !u)
         goto oom;
     sh->kind = kind_of(t);
@@ -304,8 +307,8 @@ int tg_shell_build(const tg_mesh *m, const tg_adjacency *adj, const tg_topology 
         flip = 0;
     }
     keys = wall_keys(adj, &nkeys);
-    sh->dir = malloc((size_t)sh->nverts * 6 * sizeof *sh->dir);
-    sh->tri = malloc(((size_t)m->nfaces * 2 + (size_t)nkeys * 2) * 3 * sizeof *sh->tri);
+    sh->dir = tg_big_alloc((size_t)sh->nverts * 6 * sizeof *sh->dir);
+    sh->tri = tg_big_alloc(((size_t)m->nfaces * 2 + (size_t)nkeys * 2) * 3 * sizeof *sh->tri);
     if (!sides || !keys || !sh->dir || !sh->tri)
         goto oom;
     fill_dirs(sh, u, flip);
@@ -322,10 +325,10 @@ oom:
 out:
     if (rc != 0)
         tg_shell_free(sh);
-    free(ref);
-    free(u);
-    free(sides);
-    free(keys);
+    tg_big_free(ref);
+    tg_big_free(u);
+    tg_big_free(sides);
+    tg_big_free(keys);
     return rc;
 }
 

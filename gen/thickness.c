@@ -29,23 +29,28 @@ double tg_shell_flip_limit(const tg_shell *sh, const tg_mesh *m)
     return lim;
 }
 
-/* The quantity whose maximum limits the thickness at domain point q: the
- * largest |k| for sheets on both sides, the largest k against the outward
- * normal for a hollow shell.  sign orients the surface normal; 0 when the
- * curvature does not exist at q. */
+/* The quantity whose maximum limits the thickness, from the principal
+ * curvatures k1, k2 at a point: the largest |k| for sheets on both sides,
+ * the largest k against the outward normal for a hollow shell.  sign
+ * orients the surface normal. */
+static double bend_of(double k1, double k2, double sign, int hollow)
+{
+    if (hollow) {
+        k1 *= sign;
+        k2 *= sign;
+        return k1 > k2 ? k1 : k2;
+    }
+    return fabs(k1) > fabs(k2) ? fabs(k1) : fabs(k2);
+}
+
+/* bend_of at domain point q; 0 when the curvature does not exist there. */
 static int bend(const tg_surface *s, const double q[2], int chart, double sign,
                 int hollow, double *out)
 {
     double k1, k2;
     if (!tg_surface_curvatures_c(s, q, chart, &k1, &k2))
         return 0;
-    if (hollow) {
-        k1 *= sign;
-        k2 *= sign;
-        *out = k1 > k2 ? k1 : k2;
-    } else {
-        *out = fabs(k1) > fabs(k2) ? fabs(k1) : fabs(k2);
-    }
+    *out = bend_of(k1, k2, sign, hollow);
     return 1;
 }
 
@@ -201,13 +206,14 @@ static double max_bend(const tg_surface *s, const tg_mesh *m, const int res[2],
             best = fmax(best, pole_bend(s, m, v, u, hollow));
             continue;
         }
-        if (!tg_surface_curvatures_c(s, q, chart, &k1, &k2) || !tg_surface_normal_c(s, q, chart, n))
+        /* one evaluation for the curvatures and the normal that orients
+         * them: this loop runs at every vertex */
+        if (!tg_surface_curvatures_n(s, q, chart, &k1, &k2, n))
             continue;
         x.v = v;
         x.chart = chart;
         x.sign = dot3(n, &u[3 * (size_t)v]) >= 0 ? 1 : -1;
-        if (!bend(s, q, chart, x.sign, hollow, &x.value))
-            continue;
+        x.value = bend_of(k1, k2, x.sign, hollow);
         if (x.value > best)
             best = x.value;
         ns = add_seed(seeds, ns, x);

@@ -1,9 +1,12 @@
 /* topology.c - counts and measures of a mesh, from its face list and edge
- * adjacency alone: it checks the builder rather than trusting it. */
+ * adjacency alone: it checks the builder rather than trusting it.  The
+ * arrays as large as the mesh are tg_big_alloc'ed: huge pages, so filling
+ * them does not fault once per 4 KiB. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "bigmem.h"
 #include "geom.h"
 #include "stats.h"
 #include "toricgen.h"
@@ -60,12 +63,12 @@ static uint32_t find(uint32_t *up, uint8_t *par, uint32_t f, uint8_t *p)
 
 static int orientation(const tg_mesh *m, const tg_adjacency *a, tg_topology *t)
 {
-    uint32_t *up = malloc((m->nfaces ? m->nfaces : 1) * sizeof *up);
-    uint8_t *par = calloc(m->nfaces ? m->nfaces : 1, 1);
+    uint32_t *up = tg_big_alloc((m->nfaces ? m->nfaces : 1) * sizeof *up);
+    uint8_t *par = tg_big_alloc(m->nfaces ? m->nfaces : 1);
     t->orientable = t->oriented = 1;
     if (!up || !par) {
-        free(up);
-        free(par);
+        tg_big_free(up);
+        tg_big_free(par);
         return -1;
     }
     for (uint32_t f = 0; f < m->nfaces; f++)
@@ -91,8 +94,8 @@ static int orientation(const tg_mesh *m, const tg_adjacency *a, tg_topology *t)
     }
     if (!t->orientable)
         t->oriented = 0;
-    free(up);
-    free(par);
+    tg_big_free(up);
+    tg_big_free(par);
     return 0;
 }
 
@@ -128,12 +131,12 @@ static uint32_t corner_at(const tg_mesh *m, uint32_t f, uint32_t v)
 static int one_fan_per_vertex(const tg_mesh *m, const tg_adjacency *a)
 {
     size_t n = a->nuses;
-    uint32_t *parent = malloc((n ? n : 1) * sizeof *parent);
-    uint32_t *root = malloc((m->nverts ? m->nverts : 1) * sizeof *root);
+    uint32_t *parent = tg_big_alloc((n ? n : 1) * sizeof *parent);
+    uint32_t *root = tg_big_alloc((m->nverts ? m->nverts : 1) * sizeof *root);
     int ok = 1;
     if (!parent || !root) {
-        free(parent);
-        free(root);
+        tg_big_free(parent);
+        tg_big_free(root);
         return -1;
     }
     for (size_t i = 0; i < n; i++)
@@ -155,8 +158,8 @@ static int one_fan_per_vertex(const tg_mesh *m, const tg_adjacency *a)
         else if (root[v] != r)
             ok = 0;
     }
-    free(parent);
-    free(root);
+    tg_big_free(parent);
+    tg_big_free(root);
     return ok;
 }
 
@@ -218,7 +221,7 @@ int tg_topology_compute(const tg_mesh *m, const tg_adjacency *a, tg_topology *t)
     t->vertices = m->nverts;
     t->faces = m->nfaces;
     t->edges = a->nedges;
-    uint8_t *used = calloc(m->nverts ? m->nverts : 1, 1);
+    uint8_t *used = tg_big_alloc(m->nverts ? m->nverts : 1);
     if (!used)
         return -1;
     t->manifold_edges = 1;
@@ -233,7 +236,7 @@ int tg_topology_compute(const tg_mesh *m, const tg_adjacency *a, tg_topology *t)
     }
     for (uint32_t v = 0; v < m->nverts; v++)
         t->unused_vertices += !used[v];
-    free(used);
+    tg_big_free(used);
     t->euler = (long)t->vertices - (long)t->edges + (long)t->faces;
     t->closed = !boundary;
     int fans = one_fan_per_vertex(m, a);

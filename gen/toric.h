@@ -139,6 +139,10 @@ int tg_surface_point_c(const tg_surface *s, const double q[2], int copy, double 
 int tg_surface_normal_c(const tg_surface *s, const double q[2], int copy, double n[3]);
 int tg_surface_curvatures_c(const tg_surface *s, const double q[2], int copy, double *k1,
                             double *k2);
+/* The same, with the unit normal there (that of tg_surface_normal_c) from
+ * the same evaluation: for callers that need both at every vertex. */
+int tg_surface_curvatures_n(const tg_surface *s, const double q[2], int copy, double *k1,
+                            double *k2, double n[3]);
 
 /* The sign of lattice point m on sign copy `copy` of a whole real toric
  * surface: (-1)^(e1 m.x + e2 m.y), copy = e1 + 2 e2; and the copy's name,
