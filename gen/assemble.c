@@ -25,6 +25,7 @@ typedef struct {
     tg_dpt *hkey;           /* the corner point of key k */
     uint32_t *hattr;        /* ... and its attribute */
     uint32_t nkeys, cap_keys;
+    uint32_t patched;       /* attributes patch_missing_normals replaced */
 } builder;
 
 /* ---- orientation of the charts of a whole surface ------------------------- */
@@ -268,6 +269,13 @@ static void make_vertices(builder *b)
 static int settle_poles(builder *b)
 {
     tg_mesh *m = b->m;
+    /* most surfaces have no collapsed row: then the three passes over
+     * every corner below would find nothing */
+    uint32_t first = 0;
+    while (first < m->nverts && !(m->vflags[first] & TG_VERT_COLLAPSED))
+        first++;
+    if (first == m->nverts)
+        return 0;
     double *sum = tg_big_alloc((3 * (size_t)m->nverts + 3) * sizeof *sum);
     double *dev = tg_big_alloc(((size_t)m->nverts + 1) * sizeof *dev);
     if (!sum || !dev) {
@@ -320,6 +328,7 @@ static int patch_missing_normals(builder *b)
                 return -1;
             m->tri_attr[3 * f + c] = na;
             m->vflags[m->tri[3 * f + c]] |= TG_VERT_SINGULAR;
+            b->patched++;
         }
     }
     return 0;
@@ -420,8 +429,10 @@ tg_mesh *tg_assemble(tg_wmesh *w, tg_diag *d)
     if (!rc) {
         make_vertices(&b);
         release_grid(w);
+        /* every attribute has a corner until patch_missing_normals replaces
+         * some: compaction only then */
         rc = make_faces(&b) || settle_poles(&b) || patch_missing_normals(&b) ||
-             compact_attrs(b.m) ? -1 : 0;
+             (b.patched && compact_attrs(b.m)) ? -1 : 0;
     }
     tg_big_free(b.hslot);
     tg_big_free(b.hkey);

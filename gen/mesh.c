@@ -32,23 +32,59 @@ static tg_dpt at(double u0, double u1, int chart)
     return p;
 }
 
+/* The vertices of corners p[0..2], from memo[k] (UINT32_MAX: not asked
+ * yet), in corner order as tg_wmesh_face would create them.  Returns 0, or
+ * -1 with d set. */
+static int corner_vertices(tg_wmesh *w, const tg_dpt p[3], uint32_t *memo[3], uint32_t v[3])
+{
+    for (int k = 0; k < 3; k++) {
+        if (*memo[k] == UINT32_MAX && (*memo[k] = tg_wmesh_vertex(w, &p[k])) == UINT32_MAX)
+            return -1;
+        v[k] = *memo[k];
+    }
+    return 0;
+}
+
 /* Two triangles per cell, split along the (i+1, j) - (i, j+1) diagonal;
- * next to a collapsed row only the triangle that does not lie in it. */
+ * next to a collapsed row only the triangle that does not lie in it.  The
+ * vertex of each node is looked up once, not once per face around it
+ * (six), and remembered for the two rows of nodes a row of cells spans:
+ * the canonical point and its table are the cost of a lookup. */
 static int grid_faces(tg_wmesh *w, const tg_domain *dm)
 {
-    for (int i = 0; i < dm->n[0]; i++) {
+    size_t n1 = (size_t)dm->n[1] + 1;
+    uint32_t *memo = malloc(2 * n1 * sizeof *memo), *lo = memo, *hi = memo + n1;
+    if (!memo) {
+        tg_diag_plain(w->d, "out of memory");
+        return -1;
+    }
+    memset(memo, 0xff, 2 * n1 * sizeof *memo);
+    int rc = 0;
+    for (int i = 0; i < dm->n[0] && !rc; i++) {
         int pt0 = dm->row[i] == TG_EDGE_POINT, pt1 = dm->row[i + 1] == TG_EDGE_POINT;
-        for (int j = 0; j < dm->n[1]; j++) {
+        for (int j = 0; j < dm->n[1] && !rc; j++) {
             tg_dpt c00 = at(i, j, 0), c10 = at(i + 1, j, 0), c01 = at(i, j + 1, 0),
                    c11 = at(i + 1, j + 1, 0);
             tg_dpt lower[3] = {c00, c10, c01}, upper[3] = {c01, c10, c11};
-            if (pt0)
+            uint32_t *ml[3] = {&lo[j], &hi[j], &lo[j + 1]}, *mu[3] = {&lo[j + 1], &hi[j], &hi[j + 1]};
+            uint32_t v[3];
+            if (pt0) {
                 upper[0] = c00;
-            if ((!pt0 && tg_wmesh_face(w, lower)) || (!pt1 && tg_wmesh_face(w, upper)))
-                return -1;
+                mu[0] = &lo[j];
+            }
+            if (!pt0)
+                rc = corner_vertices(w, lower, ml, v) || tg_wmesh_face_v(w, lower, v);
+            if (!rc && !pt1)
+                rc = corner_vertices(w, upper, mu, v) || tg_wmesh_face_v(w, upper, v);
         }
+        /* the next row of cells starts at this one's upper nodes */
+        uint32_t *t = lo;
+        lo = hi;
+        hi = t;
+        memset(hi, 0xff, n1 * sizeof *hi);
     }
-    return 0;
+    free(memo);
+    return rc ? -1 : 0;
 }
 
 /* The fan of the centroid C over the polygon's edges, each sector C A B cut

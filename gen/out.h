@@ -50,6 +50,12 @@ static inline char *tg_buf_room(tg_buf *b, size_t need)
         tg_buf_flush(b);
     return b->b + b->n;
 }
+/* Ends a run of writes straight into the buffer at p, which started at
+ * tg_buf_room's pointer and stayed within its `need` bytes. */
+static inline void tg_buf_end(tg_buf *b, const char *p)
+{
+    b->n = (size_t)(p - b->b);
+}
 static inline void tg_buf_bytes(tg_buf *b, const char *s, size_t n)
 {
     if (n > sizeof b->b) {

@@ -166,7 +166,7 @@ static int surface_at(const tg_wmesh *w, const tg_dpt *p, double x[3], double n[
     return tg_surface_eval(w->s, q, p->chart, x, n) != 0;
 }
 
-static uint32_t vertex_of(tg_wmesh *w, const tg_dpt *corner)
+uint32_t tg_wmesh_vertex(tg_wmesh *w, const tg_dpt *corner)
 {
     tg_dpt p = tg_domain_canon(w->dm, *corner);
     uint32_t *gs = grid_slot(w, &p);
@@ -258,15 +258,21 @@ static int new_face_slot(tg_wmesh *w, uint32_t *f)
     return 0;
 }
 
-int tg_wmesh_face(tg_wmesh *w, const tg_dpt c[3])
+int tg_wmesh_face_v(tg_wmesh *w, const tg_dpt c[3], const uint32_t v[3])
 {
-    uint32_t v[3], f;
-    for (int k = 0; k < 3; k++)
-        if ((v[k] = vertex_of(w, &c[k])) == UINT32_MAX)
-            return -1;
+    uint32_t f;
     if (new_face_slot(w, &f))
         return -1;
     return set_face(w, f, v, c);
+}
+
+int tg_wmesh_face(tg_wmesh *w, const tg_dpt c[3])
+{
+    uint32_t v[3];
+    for (int k = 0; k < 3; k++)
+        if ((v[k] = tg_wmesh_vertex(w, &c[k])) == UINT32_MAX)
+            return -1;
+    return tg_wmesh_face_v(w, c, v);
 }
 
 /* ---- chord error ---------------------------------------------------------- */
@@ -557,7 +563,7 @@ static int split_edge(tg_wmesh *w, edge_map *em, uint32_t f, int k, face_list *q
     tg_dpt c[3];
     tg_wmesh_corners(w, f, c);
     tg_dpt cm = tg_domain_mid(w->dm, &c[k], &c[(k + 1) % 3]);
-    uint32_t vm = vertex_of(w, &cm), child;
+    uint32_t vm = tg_wmesh_vertex(w, &cm), child;
     if (vm == UINT32_MAX)
         return -1;
     edge_remove(em, a, b);

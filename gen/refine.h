@@ -69,6 +69,13 @@ void tg_wmesh_free(tg_wmesh *w);
  * creating the vertices it needs.  Returns 0, or -1 with d set (a point at
  * infinity, too many faces, no memory). */
 int tg_wmesh_face(tg_wmesh *w, const tg_dpt c[3]);
+/* The vertex of corner point p (its canonical point's), created if new;
+ * UINT32_MAX with d set on failure.  The same p always gives the same
+ * vertex, so a caller may remember it. */
+uint32_t tg_wmesh_vertex(tg_wmesh *w, const tg_dpt *p);
+/* tg_wmesh_face with the corners' vertices v[k] = tg_wmesh_vertex(c[k])
+ * known already. */
+int tg_wmesh_face_v(tg_wmesh *w, const tg_dpt c[3], const uint32_t v[3]);
 
 /* Refines until every face is within tol of the surface (tol absolute, in
  * the surface's units): faces whose sampled chord error is larger are

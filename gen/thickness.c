@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bigmem.h"
 #include "offset.h"
 #include "shell.h"
 #include "geom.h"
@@ -259,7 +260,7 @@ int tg_thickness_limits(const tg_surface *s, const tg_mesh *m, const tg_topology
     th->why = sh->why;
     th->mesh_dependent = t->singular_vertices > 0;
     /* a direction on the (v,+) side of each vertex, outward for HOLLOW */
-    u = malloc((size_t)m->nverts * 3 * sizeof *u);
+    u = tg_big_alloc((size_t)m->nverts * 3 * sizeof *u);   /* huge pages: bigmem.h */
     if (!u)
         return -1;
     for (uint32_t v = 0; v < m->nverts; v++)
@@ -272,6 +273,6 @@ int tg_thickness_limits(const tg_surface *s, const tg_mesh *m, const tg_topology
     th->limit = th->flip < th->curvature ? th->flip : th->curvature;
     if (!isfinite(th->limit))
         th->limit = extent(t);     /* a plane: nothing bends */
-    free(u);
+    tg_big_free(u);
     return 0;
 }
