@@ -306,12 +306,20 @@ int tg_shell_build(const tg_mesh *m, const tg_adjacency *adj, const tg_topology 
                   "way: no offset is defined there";
         flip = 0;
     }
+    /* ref, then u, released as soon as they are used: the shell's own
+     * arrays are the peak of a solid's memory */
+    tg_big_free(ref);
+    ref = NULL;
     keys = wall_keys(adj, &nkeys);
     sh->dir = tg_big_alloc((size_t)sh->nverts * 6 * sizeof *sh->dir);
-    sh->tri = tg_big_alloc(((size_t)m->nfaces * 2 + (size_t)nkeys * 2) * 3 * sizeof *sh->tri);
-    if (!sides || !keys || !sh->dir || !sh->tri)
+    if (!sides || !keys || !sh->dir)
         goto oom;
     fill_dirs(sh, u, flip);
+    tg_big_free(u);
+    u = NULL;
+    sh->tri = tg_big_alloc(((size_t)m->nfaces * 2 + (size_t)nkeys * 2) * 3 * sizeof *sh->tri);
+    if (!sh->tri)
+        goto oom;
     emit_sheets(sh, m, sides, flip);
     if (sh->kind != TG_SHELL_HOLLOW) {
         emit_walls(sh, m, sides, adj);
