@@ -25,6 +25,7 @@ typedef struct {
     tg_dpt *hkey;           /* the corner point of key k */
     uint32_t *hattr;        /* ... and its attribute */
     uint32_t nkeys, cap_keys;
+    uint32_t patched;       /* attributes patch_missing_normals replaced */
 } builder;
 
 /* ---- orientation of the charts of a whole surface ------------------------- */
@@ -268,11 +269,18 @@ static void make_vertices(builder *b)
 static int settle_poles(builder *b)
 {
     tg_mesh *m = b->m;
-    double *sum = calloc(3 * (size_t)m->nverts + 3, sizeof *sum);
-    double *dev = calloc((size_t)m->nverts + 1, sizeof *dev);
+    /* most surfaces have no collapsed row: then the three passes over
+     * every corner below would find nothing */
+    uint32_t first = 0;
+    while (first < m->nverts && !(m->vflags[first] & TG_VERT_COLLAPSED))
+        first++;
+    if (first == m->nverts)
+        return 0;
+    double *sum = tg_big_alloc((3 * (size_t)m->nverts + 3) * sizeof *sum);
+    double *dev = tg_big_alloc(((size_t)m->nverts + 1) * sizeof *dev);
     if (!sum || !dev) {
-        free(sum);
-        free(dev);
+        tg_big_free(sum);
+        tg_big_free(dev);
         return -1;
     }
     for (int pass = 0; pass < 3; pass++)
@@ -295,8 +303,8 @@ static int settle_poles(builder *b)
     for (uint32_t v = 0; v < m->nverts; v++)
         if ((m->vflags[v] & TG_VERT_COLLAPSED) && !(norm3(&sum[3 * (size_t)v]) > 0 && dev[v] < 1e-7))
             m->vflags[v] |= TG_VERT_SINGULAR;
-    free(sum);
-    free(dev);
+    tg_big_free(sum);
+    tg_big_free(dev);
     return 0;
 }
 
@@ -320,6 +328,7 @@ static int patch_missing_normals(builder *b)
                 return -1;
             m->tri_attr[3 * f + c] = na;
             m->vflags[m->tri[3 * f + c]] |= TG_VERT_SINGULAR;
+            b->patched++;
         }
     }
     return 0;
@@ -329,7 +338,7 @@ static int patch_missing_normals(builder *b)
  * keeping the order of the others. */
 static int compact_attrs(tg_mesh *m)
 {
-    uint32_t *map = malloc((m->nattrs ? m->nattrs : 1) * sizeof *map), k = 0;
+    uint32_t *map = tg_big_alloc((m->nattrs ? m->nattrs : 1) * sizeof *map), k = 0;
     if (!map)
         return -1;
     for (uint32_t a = 0; a < m->nattrs; a++)
@@ -347,7 +356,7 @@ static int compact_attrs(tg_mesh *m)
     for (size_t c = 0; c < 3 * (size_t)m->nfaces; c++)
         m->tri_attr[c] = map[m->tri_attr[c]];
     m->nattrs = k;
-    free(map);
+    tg_big_free(map);
     return 0;
 }
 
@@ -420,8 +429,10 @@ tg_mesh *tg_assemble(tg_wmesh *w, tg_diag *d)
     if (!rc) {
         make_vertices(&b);
         release_grid(w);
+        /* every attribute has a corner until patch_missing_normals replaces
+         * some: compaction only then */
         rc = make_faces(&b) || settle_poles(&b) || patch_missing_normals(&b) ||
-             compact_attrs(b.m) ? -1 : 0;
+             (b.patched && compact_attrs(b.m)) ? -1 : 0;
     }
     tg_big_free(b.hslot);
     tg_big_free(b.hkey);
