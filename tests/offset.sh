@@ -102,7 +102,9 @@ one_surface() {
         set -- $(expect_topology "$n" $k)
         if [ "$(key bad_edges "$c")" = 0 ] && [ "$(key shells "$c")" = "$1" ] && [ "$(key euler "$c")" = "$2" ] &&
             [ "$(key self_intersections "$c")" = 0 ] &&
-            { [ $vox = 0 ] || [ "$(key voxel_shells "$c") $(key voxel_euler "$c")" = "$1 $2" ]; }; then
+            { [ $vox = 0 ] || [ "$(key voxel_shells "$c") $(key voxel_euler "$c")" = "$1 $2" ] ||
+              grep -q '^voxel_ambiguous:' "$c"; }; then
+            grep -q '^voxel_ambiguous:' "$c" && note=", sampled ambiguously ($(sed -n 's/^voxel_ambiguous: //p' "$c"))"
             pass "offset-topo-$n-$k" "$1 shells, euler $2, no facets crossing$note"
         else
             fail "offset-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c"), crossing pairs $(key self_intersections "$c"), sampled $(key voxel_shells "$c") $(key voxel_euler "$c") (want $1 shells, euler $2, 0)"

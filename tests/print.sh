@@ -16,10 +16,11 @@
 #                         parts as shells
 #   print-topo-NAME-K     build/solidcheck (own code): every edge once each
 #                         way, no facets crossing, and the shells and Euler
-#                         characteristic that it counts on grids of the
-#                         exact slab and balls (cells of H/4 and H/6; where
-#                         the two disagree, a ball nearly tangent to a wall,
-#                         the count is reported, not compared)
+#                         characteristic that it counts on a grid of the
+#                         exact slab and balls (cells of H/4, and where that
+#                         differs also H/6; where the two grids disagree, a
+#                         ball nearly tangent to a wall, the count is
+#                         reported, not compared)
 #   print-volume-NAME-K   within 3 % of a Monte Carlo count of the slab and
 #                         the balls: the points within H/2 of the exact
 #                         surface whose nearest surface point is not on its

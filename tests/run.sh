@@ -29,11 +29,11 @@ done
 # group NAME SCRIPT [VAR=VALUE...]: the slowest first, so parallel lanes
 # finish together
 all_groups=(
-    "openscad tests/scad.sh"
-    "openscad2025 tests/scad2025.sh"
-    "povray tests/pov.sh"
-    "offset tests/offset.sh"
     "print tests/print.sh"
+    "offset tests/offset.sh"
+    "openscad2025 tests/scad2025.sh"
+    "openscad tests/scad.sh"
+    "povray tests/pov.sh"
     "property tests/property.sh"
     "core tests/core.sh"
     "fuzz tests/fuzz.sh"

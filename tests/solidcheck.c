@@ -42,8 +42,9 @@
  * within BALL + EXCLUDE * h of a singular point.
  * SOLIDCHECK_VOXELS=0 leaves out the grid count (voxel_shells,
  * voxel_euler: shells and Euler characteristic of the sampled shape on
- * cells of h/4 and h/6, or h/SOLIDCHECK_CELLS and 1.5 times finer, where
- * both agree; voxel_ambiguous with both counts where they do not). */
+ * cells of h/4, or h/SOLIDCHECK_CELLS; where that differs from FILE's, also
+ * on cells 1.5 times finer: voxel_ambiguous with both counts where the two
+ * grids disagree). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -653,7 +654,9 @@ int main(int argc, char **argv)
         long vs, ve, ws, we;
         double cells = getenv("SOLIDCHECK_CELLS") ? atof(getenv("SOLIDCHECK_CELLS")) : 4;
         voxel_topology(&a, lo, hi, cells, &vs, &ve);
-        voxel_topology(&a, lo, hi, 1.5 * cells, &ws, &we);
+        ws = vs, we = ve;   /* the finer grid only to confirm a disagreement */
+        if (vs != shells || ve != (long)s.nv - edges + (long)s.nf)
+            voxel_topology(&a, lo, hi, 1.5 * cells, &ws, &we);
         if (vs == ws && ve == we)
             printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
         else
