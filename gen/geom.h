@@ -4,6 +4,8 @@
 #define TG_GEOM_H
 
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 
 #define TG_PI 3.14159265358979323846
 #define TG_TWO_PI 6.283185307179586476925
@@ -52,6 +54,19 @@ static inline double norm3(const double a[3])
         return m == 0 ? 0 : m;
     double b[3] = {a[0] / m, a[1] / m, a[2] / m};
     return m * sqrt(dot3(b, b));
+}
+
+/* Diagonal of the bounding box of n points (3 doubles each); 0 for none. */
+static inline double tg_box_diagonal(const double *pos, uint32_t n)
+{
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t v = 0; v < n; v++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = tg_fmin(lo[k], pos[3 * (size_t)v + k]);
+            hi[k] = tg_fmax(hi[k], pos[3 * (size_t)v + k]);
+        }
+    double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+    return n ? norm3(e) : 0;
 }
 
 /* Distance between a and b. */

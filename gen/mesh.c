@@ -158,18 +158,6 @@ static void base_resolution(const tg_surface *s, int res[2])
         res[1]++;
 }
 
-static double bbox_diagonal(const tg_wmesh *w)
-{
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t v = 0; v < w->nv; v++)
-        for (int k = 0; k < 3; k++) {
-            lo[k] = tg_fmin(lo[k], w->pos[3 * (size_t)v + k]);
-            hi[k] = tg_fmax(hi[k], w->pos[3 * (size_t)v + k]);
-        }
-    double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
-    return w->nv ? norm3(e) : 0;
-}
-
 static int check_options(const tg_surface *s, const tg_mesh_options *opt, tg_diag *d)
 {
     if (!s || !opt) {
@@ -273,7 +261,7 @@ tg_mesh *tg_mesh_build(const tg_surface *s, const tg_mesh_options *opt, tg_diag 
         if (!uniform) {
             double rel = opt->tolerance > 0 ? opt->tolerance
                          : s->tolerance > 0 ? s->tolerance : DEFAULT_TOLERANCE;
-            tol = opt->tolerance_abs > 0 ? opt->tolerance_abs : rel * bbox_diagonal(&w);
+            tol = opt->tolerance_abs > 0 ? opt->tolerance_abs : rel * tg_box_diagonal(w.pos, w.nv);
         }
         w.uv_exact = opt->uv_exact;
         if (uniform || tg_refine(&w, tol) == 0)
@@ -287,7 +275,7 @@ tg_mesh *tg_mesh_build(const tg_surface *s, const tg_mesh_options *opt, tg_diag 
             m->res[1] = res[1];
             m->projective = s->at_infinity != 0;
         } else if (m) {
-            double diag = bbox_diagonal(&w);
+            double diag = tg_box_diagonal(w.pos, w.nv);
             m->tolerance = diag > 0 ? tol / diag : 0;
         }
     }

@@ -16,6 +16,7 @@
 #include "offset.h"
 #include "shell.h"
 #include "toric.h"
+#include "unionfind.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -173,26 +174,16 @@ static void face_limits(ctx *c)
 
 /* ---- the cut around singular points --------------------------------------- */
 
-static uint32_t find(uint32_t *up, uint32_t x)
-{
-    while (up[x] != x)
-        x = up[x] = up[up[x]];
-    return x;
-}
-
 /* Joins the vertex sets of the faces whose limit is below t (by shared
  * vertices) in up, a union-find over the vertices. */
 static void join_low(const ctx *c, double t, uint32_t *up)
 {
     const tg_mesh *m = c->m;
-    for (uint32_t v = 0; v < m->nverts; v++)
-        up[v] = v;
+    tg_uf_init(up, m->nverts);
     for (uint32_t f = 0; f < m->nfaces; f++)
         if (c->flim[f] < t)
-            for (int k = 1; k < 3; k++) {
-                uint32_t x = find(up, m->tri[3 * (size_t)f]), y = find(up, m->tri[3 * (size_t)f + k]);
-                up[x > y ? x : y] = x > y ? y : x;
-            }
+            for (int k = 1; k < 3; k++)
+                tg_uf_join(up, m->tri[3 * (size_t)f], m->tri[3 * (size_t)f + k]);
 }
 
 /* Singular points between the vertices: a pinch point whose parameters are
@@ -214,16 +205,16 @@ static int find_hidden(ctx *c)
         low[v] = UINT32_MAX;    /* per group root: its lowest face */
     for (uint32_t v = 0; v < m->nverts; v++)
         if (c->seed[v])
-            low[find(up, v)] = UINT32_MAX - 1;    /* a singular vertex's group */
+            low[tg_uf_root(up, v)] = UINT32_MAX - 1;    /* a singular vertex's group */
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        uint32_t r = find(up, m->tri[3 * (size_t)f]);
+        uint32_t r = tg_uf_root(up, m->tri[3 * (size_t)f]);
         if (c->flim[f] < t && low[r] != UINT32_MAX - 1 &&
             (low[r] == UINT32_MAX || c->flim[f] < c->flim[low[r]]))
             low[r] = f;
     }
     for (uint32_t v = 0; v < m->nverts; v++) {
         uint32_t f = low[v];
-        if (find(up, v) != v || f >= UINT32_MAX - 1)
+        if (tg_uf_root(up, v) != v || f >= UINT32_MAX - 1)
             continue;
         if (c->nballs == TG_PIECES_MAX_BALLS)
             goto out;
@@ -234,7 +225,7 @@ static int find_hidden(ctx *c)
                 p[i] += m->pos[3 * (size_t)m->tri[3 * (size_t)f + k] + i] / 3;
     }
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        uint32_t r = find(up, m->tri[3 * (size_t)f]);
+        uint32_t r = tg_uf_root(up, m->tri[3 * (size_t)f]);
         if (c->flim[f] < t && low[r] < UINT32_MAX - 1)
             for (int k = 0; k < 3; k++)
                 c->seed[m->tri[3 * (size_t)f + k]] = 1;
@@ -264,11 +255,11 @@ static uint32_t cut_faces(ctx *c, double t, uint32_t *order, double *reach)
     join_low(c, t, up);
     for (uint32_t v = 0; v < m->nverts; v++)
         if (c->seed[v])
-            hit[find(up, v)] = 1;
+            hit[tg_uf_root(up, v)] = 1;
     for (uint32_t b = 0; b < c->nballs; b++)
         reach[b] = 0;
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        if (!(c->flim[f] < t && hit[find(up, m->tri[3 * (size_t)f])])) {
+        if (!(c->flim[f] < t && hit[tg_uf_root(up, m->tri[3 * (size_t)f])])) {
             order[n++] = f;
             continue;
         }
@@ -325,7 +316,8 @@ static tg_mesh *sub_mesh(ctx *c, const uint32_t *f, uint32_t nf)
             s->vflags[i] = m->vflags[v];
             s->vchart[i] = m->vchart ? m->vchart[v] : 0;
         }
-        for (uint32_t i = 0; i < nf; i++)
+        for (uint32_t i = 0; i < nf; i++) {
+            s->fchart[i] = m->fchart ? m->fchart[f[i]] : 0;
             for (int k = 0; k < 3; k++) {
                 size_t g = 3 * (size_t)f[i] + (size_t)k, l = 3 * (size_t)i + (size_t)k;
                 uint32_t a = m->tri_attr[g], la = local(c->alocal, a, &na);
@@ -333,8 +325,8 @@ static tg_mesh *sub_mesh(ctx *c, const uint32_t *f, uint32_t nf)
                 s->tri_attr[l] = la;
                 memcpy(&s->uv[2 * (size_t)la], &m->uv[2 * (size_t)a], 2 * sizeof *s->uv);
                 memcpy(&s->normal[3 * (size_t)la], &m->normal[3 * (size_t)a], 3 * sizeof *s->normal);
-                s->fchart[i] = m->fchart ? m->fchart[f[i]] : 0;
             }
+        }
         s->nattrs = na;
         s->res[0] = m->res[0];
         s->res[1] = m->res[1];
@@ -530,18 +522,6 @@ static void face_keys(ctx *c)
         }
 }
 
-static double diagonal(const tg_mesh *m)
-{
-    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    for (uint32_t v = 0; v < m->nverts; v++)
-        for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], m->pos[3 * (size_t)v + k]);
-            hi[k] = fmax(hi[k], m->pos[3 * (size_t)v + k]);
-        }
-    double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
-    return norm3(e);
-}
-
 /* One level aiming at thickness t: the pieces into *l.  Returns
  * split_all's code, 2 when nothing is left after the cut or the balls
  * would reach too far. */
@@ -609,7 +589,7 @@ int tg_pieces_build(const tg_surface *s, const tg_mesh *m, tg_pieces *pc, tg_dia
         tg_diag_plain(d, "pieces: empty mesh");
         return -1;
     }
-    c.s = s, c.m = m, c.diag = diagonal(m);
+    c.s = s, c.m = m, c.diag = tg_box_diagonal(m->pos, m->nverts);
     c.key = malloc(2 * (size_t)m->nfaces * sizeof *c.key);
     c.flim = malloc((size_t)m->nfaces * sizeof *c.flim);
     c.seed = calloc((size_t)m->nverts + 1, 1);

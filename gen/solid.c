@@ -9,6 +9,7 @@
 #include "geom.h"
 #include "marching.h"
 #include "stats.h"
+#include "unionfind.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -75,20 +76,10 @@ static uint32_t count_shells(const tg_mesh *m, const tg_adjacency *a)
     uint32_t *up = malloc((size_t)m->nfaces * sizeof *up), n = m->nfaces;
     if (!up)
         return 0;
-    for (uint32_t f = 0; f < m->nfaces; f++)
-        up[f] = f;
+    tg_uf_init(up, m->nfaces);
     for (uint32_t e = 0; e < a->nedges; e++)
-        for (uint32_t u = a->first[e] + 1; u < a->first[e + 1]; u++) {
-            uint32_t x = a->use[a->first[e]].face, y = a->use[u].face;
-            while (up[x] != x)
-                x = up[x] = up[up[x]];
-            while (up[y] != y)
-                y = up[y] = up[up[y]];
-            if (x != y) {
-                up[x > y ? x : y] = x > y ? y : x;
-                n--;
-            }
-        }
+        for (uint32_t u = a->first[e] + 1; u < a->first[e + 1]; u++)
+            n -= (uint32_t)tg_uf_join(up, a->use[a->first[e]].face, a->use[u].face);
     free(up);
     return n;
 }
@@ -164,13 +155,6 @@ static uint64_t crossings_as_written(const tg_mesh *m, double cell)
     return n;
 }
 
-static uint32_t root(uint32_t *up, uint32_t x)
-{
-    while (up[x] != x)
-        x = up[x] = up[up[x]];
-    return x;
-}
-
 /* Drops the shells of sp that enclose less than min_vol (either sign):
  * specks of a sampled boundary where the level set has a feature smaller
  * than the grid (the tip of a cavity that narrows to a cusp can come out
@@ -186,23 +170,21 @@ static int drop_specks(tg_soup *sp, double min_vol)
         free(vol);
         return -1;
     }
-    for (uint32_t v = 0; v < sp->nverts; v++)
-        up[v] = v;
+    tg_uf_init(up, sp->nverts);
     for (uint32_t f = 0; f < sp->nfaces; f++) {
         const uint32_t *t = &sp->tri[3 * (size_t)f];
-        uint32_t a = root(up, t[0]), b = root(up, t[1]), c = root(up, t[2]);
-        up[b] = a;
-        up[root(up, c)] = a;
+        tg_uf_join(up, t[0], t[1]);
+        tg_uf_join(up, t[0], t[2]);
     }
     for (uint32_t f = 0; f < sp->nfaces; f++) {
         const uint32_t *t = &sp->tri[3 * (size_t)f];
-        vol[root(up, t[0])] += tri_volume(&sp->pos[3 * (size_t)t[0]], &sp->pos[3 * (size_t)t[1]],
+        vol[tg_uf_root(up, t[0])] += tri_volume(&sp->pos[3 * (size_t)t[0]], &sp->pos[3 * (size_t)t[1]],
                                           &sp->pos[3 * (size_t)t[2]]);
     }
     uint32_t n = 0;
     for (uint32_t f = 0; f < sp->nfaces; f++) {
         const uint32_t *t = &sp->tri[3 * (size_t)f];
-        uint32_t r = root(up, t[0]);
+        uint32_t r = tg_uf_root(up, t[0]);
         if (fabs(vol[r]) < min_vol) {
             dropped += vol[r] != 0;
             vol[r] = 0;     /* counted once */
