@@ -147,4 +147,46 @@ static inline double tri_volume(const double a[3], const double b[3], const doub
             a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
 }
 
+/* The point q of triangle abc nearest to x, and its squared distance
+ * (C. Ericson, "Real-Time Collision Detection", 5.1.5: the closest point
+ * by Voronoi regions). */
+static inline double tg_closest_on_tri(const double x[3], const double a[3],
+                                       const double b[3], const double c[3], double q[3])
+{
+    double ab[3], ac[3], ax[3], bx[3], cx[3];
+    sub3(b, a, ab);
+    sub3(c, a, ac);
+    sub3(x, a, ax);
+    double d1 = dot3(ab, ax), d2 = dot3(ac, ax), v = 0, w = 0;
+    sub3(x, b, bx);
+    double d3 = dot3(ab, bx), d4 = dot3(ac, bx);
+    sub3(x, c, cx);
+    double d5 = dot3(ab, cx), d6 = dot3(ac, cx);
+    double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    if (d1 <= 0 && d2 <= 0) {
+        /* vertex a */
+    } else if (d3 >= 0 && d4 <= d3) {
+        v = 1;
+    } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        v = d1 / (d1 - d3);
+    } else if (d6 >= 0 && d5 <= d6) {
+        w = 1;
+    } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        w = d2 / (d2 - d6);
+    } else if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+        w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        v = 1 - w;
+    } else {
+        double den = 1 / (va + vb + vc);
+        v = vb * den;
+        w = vc * den;
+    }
+    double e[3];
+    for (int k = 0; k < 3; k++) {
+        q[k] = a[k] + v * ab[k] + w * ac[k];
+        e[k] = x[k] - q[k];
+    }
+    return dot3(e, e);
+}
+
 #endif

@@ -35,6 +35,9 @@ struct tg_job {
     tg_mesh *offset;        /* the offset solid, at offset_opt */
     tg_solid_options offset_opt;
     tg_solid_stats offset_stats;
+    int thickening_state;   /* 0 not computed, 1 computed, -1 failed (its diag) */
+    tg_thickening thickening;
+    tg_diag thickening_diag;
 };
 
 static tg_job *finish_load(tg_job *job, int rc, tg_diag *d)
@@ -182,11 +185,52 @@ static int wants_offset(const tg_shell *sh, const tg_thickness *th, const tg_wri
            (th->mesh_dependent && !(opt->thickness < opt->scale * th->limit));
 }
 
+const tg_thickening *tg_job_thickening(tg_job *job, tg_diag *d)
+{
+    if (!job->thickening_state)
+        job->thickening_state =
+            tg_thickening_compute(&job->surf, &job->thickening, &job->thickening_diag) ? -1 : 1;
+    if (job->thickening_state > 0)
+        return &job->thickening;
+    *d = job->thickening_diag;
+    return NULL;
+}
+
+/* Refuses an offset solid above the thickening limit (unless opt->merge):
+ * it would not be a thickened copy of the surface. */
+static int check_thickening(tg_job *job, const tg_solid_options *so, const tg_write_options *opt,
+                            tg_diag *d)
+{
+    if (opt->merge || !(so->thickness > 0 && so->scale > 0))
+        return 0;
+    const tg_thickening *t = tg_job_thickening(job, d);
+    if (!t)
+        return -1;
+    if (so->thickness < t->limit * so->scale)
+        return 0;
+    if (t->resolved)
+        tg_diag_plain(d, "thickness %g is not below %.4g, where the points within thickness/2 of "
+                         "%s change topology (%s): the offset solid would not be a thickened copy "
+                         "of the surface; give a smaller thickness, or --merge to build it anyway",
+                      so->thickness, t->limit * so->scale, tg_surface_name(&job->surf), t->change);
+    else
+        tg_diag_plain(d, "thickness %g is not below %.4g, about where the points within "
+                         "thickness/2 of %s change topology (%s; sheets come within a few of the "
+                         "measuring grid's cells of %.2g of each other, so it may be lower): the "
+                         "offset solid would not be a thickened copy of the surface; give a "
+                         "smaller thickness, or --merge to build it anyway",
+                      so->thickness, t->limit * so->scale, tg_surface_name(&job->surf), t->change,
+                      t->cell * so->scale);
+    return -1;
+}
+
 const tg_mesh *tg_job_offset_solid(tg_job *job, const tg_write_options *opt,
                                    const tg_solid_stats **stats, tg_diag *d)
 {
     tg_solid_options so = {.thickness = opt->has_thickness ? opt->thickness : 0,
                            .scale = opt->scale};
+    if (check_thickening(job, &so, opt, d))
+        return NULL;
     if (job->offset && (job->offset_opt.thickness != so.thickness ||
                         job->offset_opt.scale != so.scale)) {
         tg_mesh_free(job->offset);      /* another thickness: the last one is kept */
@@ -354,9 +398,11 @@ static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_di
     tg_pieces pc = {0};
     tg_diag pd = {0};
     int print = needs_print(sh, th), made = print && print_build(job, opt->print_tolerance, &pm, &pc, &pd) == 0;
-    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg};
-    int rc = tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL,
-                           print ? &pr : NULL, opt, d);
+    const tg_thickening *tk = made ? tg_job_thickening(job, d) : NULL;
+    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg, tk};
+    int rc = made && !tk ? -1
+             : tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL,
+                             print ? &pr : NULL, opt, d);
     tg_pieces_free(&pc);
     tg_mesh_free(pm);
     coarse_free(&c);
@@ -423,7 +469,7 @@ int tg_job_write(tg_job *job, tg_format format, const tg_write_options *options,
         return -1;
     }
     if (job->mesh->projective && format == TG_FORMAT_INFO) {
-        tg_info_extra x = {-1, tg_job_implicit_degree(job), 1};
+        tg_info_extra x = {-1, tg_job_implicit_degree(job), 1, NULL, opt->thickening};
         return tg_write_info(o, &job->surf, job->mesh, &job->topo, NULL, &x, d);
     }
     if (job->mesh->projective)
@@ -436,7 +482,9 @@ int tg_job_write(tg_job *job, tg_format format, const tg_write_options *options,
         if (!th)
             return -1;
         tg_info_extra x = {tg_mesh_chord_error(&job->surf, job->mesh, job->adj),
-                           tg_job_implicit_degree(job), opt->scale};
+                           tg_job_implicit_degree(job), opt->scale, NULL, opt->thickening};
+        if (opt->thickening && !(x.thickening = tg_job_thickening(job, d)))
+            return -1;
         return tg_write_info(o, &job->surf, job->mesh, &job->topo, th, &x, d);
     case TG_FORMAT_OBJ:
         return tg_write_obj(o, &job->surf, job->mesh, opt->scale, d);

@@ -50,6 +50,11 @@ static const char usage[] =
     "                     surface: self-crossing, singular); auto (default): the\n"
     "                     shell where it is valid, else the offset solid; scad\n"
     "                     --solid offset: a library of that solid at H and --scale\n"
+    "  --merge            offset solids (stl, pov, scad --solid offset) thicker than\n"
+    "                     the thickening limit: built anyway, with cavities filled or\n"
+    "                     sheets merged (refused by default)\n"
+    "  --thickening       info: also the topology of the points within H/2 of the\n"
+    "                     surface and the first H at which it changes (about 1 s)\n"
     "  --scale S          multiply the paper's coordinates by S (default 1)\n"
     "  --template NAME    scene template (default studio)\n"
     "  --templates DIR    directory of scene templates (default: $TORICGEN_TEMPLATES,\n"
@@ -64,7 +69,8 @@ enum { MAX_DEFINES = 64 };
 enum {
     OPT_OUT = 1 << 0, OPT_RES = 1 << 1, OPT_TOL = 1 << 2, OPT_DEFINE = 1 << 3,
     OPT_THICK = 1 << 4, OPT_SCALE = 1 << 5, OPT_TEMPLATE = 1 << 6, OPT_TEMPLATES = 1 << 7,
-    OPT_VOL2 = 1 << 8, OPT_SPACING = 1 << 9, OPT_SOLID = 1 << 10,
+    OPT_VOL2 = 1 << 8, OPT_SPACING = 1 << 9, OPT_SOLID = 1 << 10, OPT_THICKENING = 1 << 11,
+    OPT_MERGE = 1 << 12,
     OPT_MESHING = OPT_RES | OPT_TOL | OPT_DEFINE | OPT_SPACING,
 };
 
@@ -85,11 +91,11 @@ static const struct {
     int needs_spec, needs_out;
     unsigned takes;
 } commands[] = {
-    {"info", TG_FORMAT_INFO, 1, 0, OPT_OUT | OPT_MESHING | OPT_SCALE},
+    {"info", TG_FORMAT_INFO, 1, 0, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICKENING},
     {"mesh", TG_FORMAT_OBJ, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE},
-    {"scad", TG_FORMAT_SCAD, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
-    {"stl", TG_FORMAT_STL, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
-    {"pov", TG_FORMAT_POV, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID},
+    {"scad", TG_FORMAT_SCAD, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID | OPT_MERGE},
+    {"stl", TG_FORMAT_STL, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID | OPT_MERGE},
+    {"pov", TG_FORMAT_POV, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_THICK | OPT_SOLID | OPT_MERGE},
     {"scene", TG_FORMAT_SCENE, 1, 1, OPT_OUT | OPT_MESHING | OPT_SCALE | OPT_TEMPLATE | OPT_TEMPLATES},
     {"polygons", TG_FORMAT_INFO, 0, 0, OPT_OUT | OPT_VOL2},
 };
@@ -176,7 +182,7 @@ static int add_define(options *op, const char *text)
 
 static const char *const option_names[] = {"-o", "--res", "--tolerance", "-D", "--thickness",
                                            "--scale", "--template", "--templates", "--max-vol2",
-                                           "--spacing", "--solid"};
+                                           "--spacing", "--solid", "--thickening", "--merge"};
 
 /* Records that option bit was given; -D may repeat, the others not. */
 static int mark(options *op, unsigned bit)
@@ -278,6 +284,14 @@ static int parse_args(int argc, char **argv, options *op, tg_write_options *wo)
         const char *a = argv[i];
         if (!strcmp(a, "--stage-counts")) {
             op->stage_counts = 1;
+        } else if (!strcmp(a, "--thickening")) {
+            if (mark(op, OPT_THICKENING))
+                return 2;
+            wo->thickening = 1;
+        } else if (!strcmp(a, "--merge")) {
+            if (mark(op, OPT_MERGE))
+                return 2;
+            wo->merge = 1;
         } else if (!strncmp(a, "-D", 2) && a[2]) {
             int rc = mark(op, OPT_DEFINE) ? 2 : add_define(op, a + 2);
             if (rc)

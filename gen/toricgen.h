@@ -422,6 +422,31 @@ typedef struct {
 tg_mesh *tg_solid_build(const tg_surface *s, const tg_solid_options *opt,
                         tg_solid_stats *stats, tg_diag *d);
 
+/* The thickened surface - the points within h/2 of the surface at scale
+ * 1 - as h grows: its topology while h is small, and the first h at which
+ * that changes (a cavity fills, a hole closes, sheets far apart on the
+ * surface merge).  Below the limit the offset solid is a faithful
+ * thickened copy of the surface; above it, it is not.  Measured on a grid
+ * of about 2 M points over the bounding box (cell: `cell`), so the limit
+ * is known to about two cells, and changes closer to the surface than
+ * about 3 cells (sheets that nearly touch) are not told from sampling
+ * noise: then `resolved` is 0.  Docs: gen/thickening.c. */
+typedef struct {
+    uint32_t parts, holes, cavities;    /* the solid's Betti numbers b0, b1, b2 */
+    uint32_t shells;        /* of its boundary: parts + cavities */
+    long euler;             /* of its boundary: 2 (b0 - b1 + b2) */
+    double limit;           /* the first thickness at which they change;
+                               HUGE_VAL when they never do */
+    uint32_t after[3];      /* b0, b1, b2 just past the limit */
+    const char *change;     /* what happens there, in words */
+    int resolved;           /* limit at least 3 cells of thickness/2 */
+    double cell;            /* the grid's spacing */
+} tg_thickening;
+
+/* Fills *t for s.  Returns 0, or -1 with d set when the surface meets
+ * infinity or memory runs out.  About a second on a 2 M point grid. */
+int tg_thickening_compute(const tg_surface *s, tg_thickening *t, tg_diag *d);
+
 /* ---- writers ------------------------------------------------------------ */
 
 /* Options of the writers; tg_write_defaults() gives scale 1, no thickness,
@@ -438,6 +463,11 @@ typedef struct {
     int solid;              /* TG_SOLID_*: which solid stl and pov --thickness make */
     double print_tolerance; /* scad: the printable union's chord error, relative
                                to the size (0: TG_SCAD_PRINT_TOLERANCE) */
+    int thickening;         /* info: also the thickened surface's topology and
+                               limit (tg_thickening_compute, about a second) */
+    int merge;              /* offset solids: built above the thickening limit
+                               too (then cavities fill or sheets merge);
+                               0: refused there */
 } tg_write_options;
 
 /* The printable solid at a thickness h:
@@ -476,6 +506,8 @@ typedef struct {
     double max_chord_error;     /* tg_mesh_chord_error; < 0: not measured */
     int implicit_degree;        /* 0: not a surface; < 0: not computed */
     double scale;               /* lengths, areas, volumes reported at this scale */
+    const tg_thickening *thickening;    /* NULL: not reported */
+    int thickening_asked;       /* a projective mesh says it has none */
 } tg_info_extra;
 
 /* The `info` report: one "key: value" line per fact.  A projective mesh
@@ -508,6 +540,8 @@ typedef struct {
     const tg_mesh *mesh;
     const tg_pieces *pieces;    /* NULL: none could be made, for the reason why */
     const char *why;
+    const tg_thickening *thickening;    /* its limit caps the module's
+                                           thickness; NULL: not computed */
 } tg_scad_print;
 #define TG_SCAD_PRINT_TOLERANCE 3e-4
 /* ... refused beyond this many triangles (the union would be slow in
@@ -601,8 +635,12 @@ const tg_topology *tg_job_topology(const tg_job *job);
 const tg_shell *tg_job_shell(tg_job *job, tg_diag *d);
 const tg_thickness *tg_job_thickness(tg_job *job, tg_diag *d);
 
+/* The thickened surface's topology and limit (tg_thickening_compute),
+ * computed on first use.  NULL with d set when it cannot be. */
+const tg_thickening *tg_job_thickening(tg_job *job, tg_diag *d);
+
 /* The offset solid at opt's thickness and scale (tg_solid_build), built on
- * first use (asked at another thickness or scale, it is built again and
+ * first use; refused above the thickening limit unless opt->merge (asked at another thickness or scale, it is built again and
  * the one returned before is freed); *stats (stats may be NULL) its shell
  * counts.  NULL with d set when it cannot be built. */
 const tg_mesh *tg_job_offset_solid(tg_job *job, const tg_write_options *opt,

@@ -1,5 +1,6 @@
 /* write_info.c - the `info` report: one "key: value" line per fact. */
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
 
 #include "out.h"
@@ -86,6 +87,25 @@ static int write_failed(tg_diag *d)
     return -1;
 }
 
+/* The thickened surface's lines (tg_thickening). */
+static void thickening(tg_out *o, const tg_thickening *t, double sc)
+{
+    tg_out_printf(o, "thickening_betti: %u %u %u\n", t->parts, t->holes, t->cavities);
+    tg_out_printf(o, "thickening_shells: %u\nthickening_euler: %ld\n", t->shells, t->euler);
+    if (isinf(t->limit)) {
+        tg_out_str(o, "thickening_limit: none (the topology never changes)\n");
+    } else {
+        key_double(o, "thickening_limit", t->limit * sc);
+        tg_out_printf(o, "thickening_change: %s\n", t->change);
+        tg_out_printf(o, "thickening_betti_after: %u %u %u\n", t->after[0], t->after[1],
+                      t->after[2]);
+    }
+    key_double(o, "thickening_cell", t->cell * sc);
+    if (!t->resolved)
+        tg_out_str(o, "thickening_note: the change is within 3 grid cells of the surface: "
+                      "sheets nearly touch, and the limit is no more than an estimate\n");
+}
+
 int tg_write_info(tg_out *o, const tg_surface *s, const tg_mesh *m,
                   const tg_topology *t, const tg_thickness *th,
                   const tg_info_extra *x, tg_diag *d)
@@ -123,6 +143,9 @@ int tg_write_info(tg_out *o, const tg_surface *s, const tg_mesh *m,
                       "infinity; its topology follows)\n", where);
         tg_out_printf(o, "resolution: %dx%d\n", m->res[0], m->res[1]);
         topology(o, t);
+        if (x && x->thickening_asked)
+            tg_out_str(o, "thickening_limit: none (the surface meets infinity: no bounded "
+                          "thickening)\n");
         return o->failed ? write_failed(d) : 0;
     }
     tg_out_str(o, "bounded: yes\n");
@@ -153,5 +176,7 @@ int tg_write_info(tg_out *o, const tg_surface *s, const tg_mesh *m,
     key_double(o, "max_thickness", th->limit * sc);
     if (th->mesh_dependent)
         tg_out_str(o, "max_thickness_note: singular vertices; the limit depends on the mesh\n");
+    if (x && x->thickening)
+        thickening(o, x->thickening, sc);
     return o->failed ? write_failed(d) : 0;
 }

@@ -493,6 +493,13 @@ static double print_limit(const tg_pieces *pc)
     return pc->level[pc->nlevels - 1].limit;
 }
 
+/* The thickness at which the thickened surface changes topology, at
+ * scale 1 (HUGE_VAL when it never does or was not computed). */
+static double topology_limit(const tg_scad_print *p)
+{
+    return p->thickening ? p->thickening->limit : HUGE_VAL;
+}
+
 /* One level: [limit, [reach per ball], [piece faces, ...]], each piece's
  * faces clockwise from outside into concat(b + u, b - u). */
 static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, int last)
@@ -537,7 +544,8 @@ static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg
     tg_buf_str(b, "];\n");
 }
 
-static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const tg_pieces *pc)
+static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const tg_pieces *pc,
+                             const tg_thickening *t)
 {
     tg_out_printf(o, "\n// ---- Printable solid: toric_%s_print(scale, thickness, ball) ----\n"
                      "// No offset of the whole surface is a solid here, so the printable solid is a\n"
@@ -557,14 +565,36 @@ static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const 
         tg_out_printf(o, "//   level %d: thickness < %.4g x scale, %lu pieces, ball >= %.4g x scale + thickness/2\n",
                       i, l->limit, (unsigned long)l->npieces, r);
     }
+    if (t && !isinf(t->limit))
+        tg_out_printf(o, "// The points within thickness/2 of the surface have %lu shell(s), Euler\n"
+                         "// characteristic %ld, below thickness %.4g x scale, where %s; the module\n"
+                         "// stays below that (toric_%s_thickening_limit), so that the solid is a\n"
+                         "// thickened copy of the surface.\n",
+                      (unsigned long)t->shells, t->euler, t->limit, t->change, id);
     tg_out_str(o, "// ball = 0 takes the smallest; a larger ball must still hold the cut.\n"
                   "// CGAL (OpenSCAD 2021) is slow on unions of many faces; OpenSCAD 2025's\n"
                   "// Manifold backend renders them in seconds.\n");
 }
 
-static void put_print_code(tg_out *o, const char *id, const tg_pieces *pc, double s, double t)
+/* toric_NAME_thickening_limit: the constant at scale 1 and the function. */
+static void put_topology_limit(tg_out *o, const char *id, double lim, double s)
 {
+    tg_out_printf(o, "\n// The thickness at scale 1 at which the points within thickness/2 of the\n"
+                     "// surface change topology (1 / 0: never).\ntoric_%s_thickening_limit = ", id);
+    if (isinf(lim))
+        tg_out_str(o, "1 / 0");
+    else
+        tg_out_double(o, lim);
+    tg_out_printf(o, ";\n\nfunction toric_%s_thickening_limit(scale = ", id);
+    tg_out_double(o, s);
+    tg_out_printf(o, ") = scale * toric_%s_thickening_limit;\n", id);
+}
+
+static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, double s, double t)
+{
+    const tg_pieces *pc = p->pieces;
     double lim = print_limit(pc);
+    put_topology_limit(o, id, topology_limit(p), s);
     tg_out_printf(o, "\ntoric_%s_print_max_thickness = ", id);
     tg_out_double(o, lim);
     tg_out_printf(o, ";\n\nfunction toric_%s_print_max_thickness(scale = ", id);
@@ -589,6 +619,11 @@ static void put_print_code(tg_out *o, const char *id, const tg_pieces *pc, doubl
                      "           str(\"toric_%s_print: thickness = \", thickness, \" is outside the range 0 < thickness < \",\n"
                      "               toric_%s_print_max_thickness(scale), \" at scale = \", scale,\n"
                      "               \" (beyond it a piece's offset would reach its smallest radius of curvature)\"));\n"
+                     "    assert(thickness < toric_%s_thickening_limit(scale),\n"
+                     "           str(\"toric_%s_print: thickness = \", thickness, \" is not below \",\n"
+                     "               toric_%s_thickening_limit(scale), \" at scale = \", scale,\n"
+                     "               \", where the points within thickness/2 of the surface change topology\",\n"
+                     "               \" (%s): the solid would not be a thickened copy of it\"));\n"
                      "    min_ball = toric_%s_print_min_ball(scale, thickness);\n"
                      "    assert(is_num(ball) && (ball == 0 || ball >= min_ball),\n"
                      "           str(\"toric_%s_print: ball = \", ball, \" must be 0 (the smallest) or at least \",\n"
@@ -606,14 +641,16 @@ static void put_print_code(tg_out *o, const char *id, const tg_pieces *pc, doubl
                      "            translate(scale * c)\n"
                      "                sphere(r = r / (cos(180 / 32) * cos(180 / 32)), $fn = 32);\n"
                      "    }\n}\n",
-                  id, id, id, id, id, id, id, id, id, id, id);
+                  id, id, id, id, id, id, id,
+                  p->thickening && p->thickening->change ? p->thickening->change : "never", id, id,
+                  id, id, id, id, id);
 }
 
 static void put_print(tg_out *o, tg_buf *b, const char *id, const tg_scad_print *p, double s,
                       double t)
 {
-    put_print_header(o, id, p->mesh, p->pieces);
-    put_print_code(o, id, p->pieces, s, t);
+    put_print_header(o, id, p->mesh, p->pieces, p->thickening);
+    put_print_code(o, id, p, s, t);
     tg_buf_init(b, o);
     put_print_data(b, id, p->mesh, p->pieces);
     tg_buf_flush(b);
@@ -621,10 +658,10 @@ static void put_print(tg_out *o, tg_buf *b, const char *id, const tg_scad_print 
 
 /* The print module's default thickness: the library's when that is a
  * valid one for it, else 1.2 mm or less when that would pass half its
- * limit. */
-static double print_thickness(const tg_pieces *pc, double sc, double h)
+ * limit or the thickening limit. */
+static double print_thickness(const tg_scad_print *p, double sc, double h)
 {
-    double lim = sc * print_limit(pc), t = nice_below(0.5 * lim);
+    double lim = sc * fmin(print_limit(p->pieces), topology_limit(p)), t = nice_below(0.5 * lim);
     if (h > 0 && h < lim)
         return h;
     return t < 1.2 ? t : 1.2;
@@ -643,7 +680,7 @@ int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
     sc = default_scale(t, opt);
     h = default_thickness(opt, sh->kind, sc * lim);
     if (print && !opt->has_thickness && sh->kind != TG_SHELL_DISPLAY)
-        h = print_thickness(print->pieces, sc, 0);  /* the shell's own limit is tiny */
+        h = print_thickness(print, sc, 0);  /* the shell's own limit is tiny */
     if (check_range(opt, sh->kind, sc * fmax(lim, print ? print_limit(print->pieces) : 0), d) != 0)
         return -1;
     tg_ident(id, sizeof id, "", s->name);
@@ -667,7 +704,7 @@ int tg_write_scad(tg_out *o, const tg_surface *s, const tg_mesh *m,
     if (coarse)
         put_coarse(o, b, id, coarse, sc, h);
     if (print)
-        put_print(o, b, id, print, sc, print_thickness(print->pieces, sc, h));
+        put_print(o, b, id, print, sc, print_thickness(print, sc, h));
     free(b);
     if (o->failed) {
         tg_diag_plain(d, "scad: write failed");

@@ -90,7 +90,9 @@ one_surface() {
         stl=$TMP/$n-$k.stl c=$TMP/$n-$k.check
         # auto picks the offset solid for all but the smooth sphere and torus
         case $n in sphere|torus) force="--solid offset" ;; *) force="" ;; esac
-        if ! $TG stl "$spec" --scale $SCALE --thickness "$h" $force -o "$stl" >"$stl.log" 2>&1; then
+        # --merge: the spindle cyclide at 7 % is past its thickening limit
+        # (the table has it so; tests/thickening.sh checks the refusal)
+        if ! $TG stl "$spec" --scale $SCALE --thickness "$h" $force --merge -o "$stl" >"$stl.log" 2>&1; then
             fail "offset-$n-$k" "$(tail -2 "$stl.log")"
             continue
         fi
@@ -161,7 +163,9 @@ random_spec() {
     n=$(basename "$spec" .toric) stl=$TMP/$n.stl c=$TMP/$n.check
     diag=$($TG info "$spec" | awk -v s=$SCALE '$1 == "bbox:" { print sqrt(($5-$2)^2 + ($6-$3)^2 + ($7-$4)^2) * s }')
     h=$(calc "0.05 * ${diag:-0}")
-    if ! $TG stl "$spec" --scale $SCALE --thickness "$h" --solid offset -o "$stl" >"$stl.log" 2>&1; then
+    # --merge: most random specs cross themselves in small pockets that fill
+    # well below 5 % (their thickening limit); this checks the solid itself
+    if ! $TG stl "$spec" --scale $SCALE --thickness "$h" --solid offset --merge -o "$stl" >"$stl.log" 2>&1; then
         if grep -q "^$spec:" "$stl.log" && [ ! -e "$stl" ]; then
             pass "offset-random-$n" "refused: $(head -1 "$stl.log")"
         else

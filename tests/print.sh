@@ -45,8 +45,9 @@
 #                         module hands over where its own shell is no solid
 #                         (a display surface, and a patch whose singular
 #                         corners limit its shell)
-#   print-assert-*        the asserts refuse a thickness at the limit and a
-#                         ball below toric_NAME_print_min_ball
+#   print-assert-*        the asserts refuse a thickness at the limit, a
+#                         ball below toric_NAME_print_min_ball and a thickness
+#                         past the thickening limit
 #   demo-NAME             the Customizer demos render (OpenSCAD 2021.01)
 # Two surfaces run at a time, the slowest first.
 SCALE=20
@@ -178,6 +179,20 @@ if [ -f "$TMP/lib/horn2_biangle.scad" ]; then
         pass print-assert-ball-too-small
     else
         fail print-assert-ball-too-small "$(tail -2 "$TMP/a2.log")"
+    fi
+fi
+
+# the thickening limit (tests/thickening.sh checks its value): the spindle
+# cyclide's lemon cavity fills at 5 % of its size, below its print limit
+if [ -f "$TMP/lib/spindle_cyclide.scad" ]; then
+    n=spindle_cyclide
+    lim=$(sed -n "s/^toric_${n}_thickening_limit = \(.*\);/\1/p" "$TMP/lib/$n.scad")
+    printf 'use <%s/lib/%s.scad>\ntoric_%s_print(scale = %s, thickness = 1.01 * %s * %s);\n' "$TMP" $n $n $SCALE $SCALE "$lim" >"$TMP/a3.scad"
+    if [ -n "$lim" ] && ! openscad -o "$TMP/a3.stl" "$TMP/a3.scad" >"$TMP/a3.log" 2>&1 &&
+        grep -q "change topology" "$TMP/a3.log" && [ ! -e "$TMP/a3.stl" ]; then
+        pass print-assert-thickening-limit "limit $lim x scale"
+    else
+        fail print-assert-thickening-limit "limit '$lim': $(tail -2 "$TMP/a3.log")"
     fi
 fi
 

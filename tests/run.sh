@@ -4,7 +4,7 @@
 #   tests/run.sh [-k PATTERN] [-g GROUP]... [-j JOBS]
 #     -k PATTERN  only tests whose names match the grep -E pattern
 #     -g GROUP    only these groups (repeatable): openscad openscad2025 povray offset print
-#                 core core-san unit degree polygons dtoa output property fuzz
+#                 core core-san unit thickening degree polygons dtoa output property fuzz
 #                 install runner
 #     -j JOBS     groups run side by side (default 2: this machine's cores;
 #                 POV-Ray's processes spend most of their time waiting)
@@ -39,6 +39,7 @@ all_groups=(
     "fuzz tests/fuzz.sh"
     "core-san tests/core.sh TG=build/san/toricgen SAMPLE=1 TG_PREFIX=san_"
     "unit tests/unit.sh"
+    "thickening tests/thickening.sh"
     "degree tests/degree.sh"
     "polygons tests/polygons.sh"
     "dtoa tests/dtoa.sh"

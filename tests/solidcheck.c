@@ -44,7 +44,13 @@
  * voxel_euler: shells and Euler characteristic of the sampled shape on
  * cells of h/4, or h/SOLIDCHECK_CELLS; where that differs from FILE's, also
  * on cells 1.5 times finer: voxel_ambiguous with both counts where the two
- * grids disagree). */
+ * grids disagree).
+ *
+ *   solidcheck --topology SPEC THICKNESS SCALE
+ *
+ * prints only the grid count of the exact set (no STL): voxel_shells and
+ * voxel_euler where cells of h/4 and h/6 agree, else voxel_ambiguous.  The
+ * check of the generator's thickening limit (tests/thickening.sh). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -575,10 +581,38 @@ static void report(const char *key, double *v, size_t n)
     printf("%s: %.6g\n%s_p99: %.6g\n", key, n ? v[n - 1] : 0, key, n ? v[(size_t)(0.99 * (n - 1))] : 0);
 }
 
+/* Shells and Euler characteristic of the points within h/2 of the surface
+ * (sv, the dense mesh's nv vertices; surf its triangles), on two grids. */
+static int topology_only(const tgrid *surf, const vec *sv, uint32_t nv, double h)
+{
+    vec lo = sv[0], hi = sv[0];
+    for (uint32_t i = 0; i < nv; i++) {
+        lo = vmin(lo, sv[i]);
+        hi = vmax(hi, sv[i]);
+    }
+    lo = vsub(lo, (vec){0.55 * h, 0.55 * h, 0.55 * h});
+    hi = vadd(hi, (vec){0.55 * h, 0.55 * h, 0.55 * h});
+    shape a = {surf, NULL, 0, NULL, 0, h, -1};
+    long vs, ve, ws, we;
+    voxel_topology(&a, lo, hi, 4, &vs, &ve);
+    voxel_topology(&a, lo, hi, 6, &ws, &we);
+    if (vs == ws && ve == we)
+        printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
+    else
+        printf("voxel_ambiguous: %ld %ld at h/4, %ld %ld at h/6\n", vs, ve, ws, we);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    if (argc < 5) {
-        fprintf(stderr, "usage: solidcheck SPEC THICKNESS SCALE FILE.stl [EXCLUDE]\n");
+    int topo = argc > 1 && !strcmp(argv[1], "--topology");
+    if (topo) {
+        argv++;
+        argc--;
+    }
+    if (argc < (topo ? 4 : 5)) {
+        fprintf(stderr, "usage: solidcheck SPEC THICKNESS SCALE FILE.stl [EXCLUDE [BALL]]\n"
+                        "       solidcheck --topology SPEC THICKNESS SCALE\n");
         return 2;
     }
     double h = atof(argv[2]), scale = atof(argv[3]), excl = argc > 5 ? atof(argv[5]) : 2;
@@ -600,6 +634,8 @@ int main(int argc, char **argv)
     }
     tgrid surf, rim;
     tgrid_build(&surf, sv, m->nverts, m->tri, m->nfaces, h / 4);
+    if (topo)
+        return topology_only(&surf, sv, m->nverts, h);
     uint32_t *rimt = NULL, nrim = ball >= 0 ? rim_segments(m->tri, m->nfaces, &rimt) : 0;
     if (nrim)
         tgrid_build(&rim, sv, m->nverts, rimt, nrim, h / 4);

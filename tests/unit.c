@@ -531,6 +531,23 @@ TEST(empty_input_every_entry_point)
     memset(&d, 0, sizeof d);
     CHECK(tg_pieces_build(NULL, &empty, &pc, &d) == -1 && d.set && pc.nlevels == 0);
     tg_pieces_free(&pc);
+    tg_thickening tk;
+    memset(&d, 0, sizeof d);
+    CHECK(tg_thickening_compute(NULL, &tk, &d) == -1 && d.set);
+}
+
+/* The unit sphere thickened is a shell (one part, one cavity) until the
+ * cavity fills at h = 2 (its diameter), known to two grid cells. */
+TEST(thickened_sphere_fills_at_its_diameter)
+{
+    tg_diag d = {0};
+    tg_job *job = job_of(sphere_spec, 2, 2, &d);
+    tg_thickening t;
+    CHECK(job && !tg_thickening_compute(tg_job_surface(job), &t, &d));
+    CHECK(t.parts == 1 && t.holes == 0 && t.cavities == 1 && t.shells == 2 && t.euler == 4);
+    CHECK(fabs(t.limit - 2) <= 2 * t.cell && t.resolved && t.cell > 0 && t.cell < 0.05);
+    CHECK(t.after[0] == 1 && t.after[1] == 0 && t.after[2] == 0 && !strcmp(t.change, "a cavity fills"));
+    tg_job_free(job);
 }
 
 typedef struct {
@@ -758,7 +775,7 @@ int main(int argc, char **argv)
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
         T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
-        T(pieces_are_closed_slabs_with_shared_walls),
+        T(pieces_are_closed_slabs_with_shared_walls), T(thickened_sphere_fills_at_its_diameter),
         T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
     };
     const char *pattern = argc > 1 ? argv[1] : "";
