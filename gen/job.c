@@ -185,11 +185,11 @@ static int wants_offset(const tg_shell *sh, const tg_thickness *th, const tg_wri
            (th->mesh_dependent && !(opt->thickness < opt->scale * th->limit));
 }
 
-const tg_thickening *tg_job_thickening(tg_job *job, tg_diag *d)
+const tg_thickening *tg_job_thickening(tg_job *job, uint32_t points, tg_diag *d)
 {
     if (!job->thickening_state)
-        job->thickening_state =
-            tg_thickening_compute(&job->surf, &job->thickening, &job->thickening_diag) ? -1 : 1;
+        job->thickening_state = tg_thickening_compute(&job->surf, NULL, points, &job->thickening,
+                                                      &job->thickening_diag) ? -1 : 1;
     if (job->thickening_state > 0)
         return &job->thickening;
     *d = job->thickening_diag;
@@ -203,7 +203,7 @@ static int check_thickening(tg_job *job, const tg_solid_options *so, const tg_wr
 {
     if (opt->merge || !(so->thickness > 0 && so->scale > 0))
         return 0;
-    const tg_thickening *t = tg_job_thickening(job, d);
+    const tg_thickening *t = tg_job_thickening(job, opt->thickening_points, d);
     if (!t)
         return -1;
     if (so->thickness < t->limit * so->scale)
@@ -382,6 +382,26 @@ static int print_build(const tg_job *job, double tol, tg_mesh **pm, tg_pieces *p
     return *pm ? tg_pieces_build(&job->surf, *pm, pc, d) : -1;
 }
 
+/* The thickening limit with the printable union's balls (first: per level
+ * of pc), kept as the job's thickening. */
+static const tg_thickening *union_thickening(tg_job *job, const tg_pieces *pc, uint32_t points,
+                                             double *first, tg_diag *d)
+{
+    double reach[TG_PIECES_LEVELS], lo[TG_PIECES_LEVELS], hi[TG_PIECES_LEVELS];
+    for (int l = 0; l < pc->nlevels; l++) {
+        const tg_piece_level *v = &pc->level[l];
+        reach[l] = 0;
+        for (uint32_t b = 0; b < pc->nballs; b++)
+            reach[l] = fmax(reach[l], v->reach[b]);
+        lo[l] = l ? pc->level[l - 1].limit : 0;
+        hi[l] = v->limit;
+    }
+    tg_thickening_balls balls = {pc->centre, pc->nballs, pc->nlevels, reach, lo, hi, first};
+    job->thickening_state = tg_thickening_compute(&job->surf, &balls, points, &job->thickening,
+                                                  &job->thickening_diag) ? -1 : 1;
+    return tg_job_thickening(job, points, d);
+}
+
 /* The library with its coarse level, or without one when the coarse mesh
  * cannot be built or shelled alike (the fine level alone is still right). */
 static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_diag *d)
@@ -398,8 +418,9 @@ static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_di
     tg_pieces pc = {0};
     tg_diag pd = {0};
     int print = needs_print(sh, th), made = print && print_build(job, opt->print_tolerance, &pm, &pc, &pd) == 0;
-    const tg_thickening *tk = made ? tg_job_thickening(job, d) : NULL;
-    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg, tk};
+    double first[TG_PIECES_LEVELS];
+    const tg_thickening *tk = made ? union_thickening(job, &pc, opt->thickening_points, first, d) : NULL;
+    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg, tk, first};
     int rc = made && !tk ? -1
              : tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL,
                              print ? &pr : NULL, opt, d);
@@ -483,7 +504,7 @@ int tg_job_write(tg_job *job, tg_format format, const tg_write_options *options,
             return -1;
         tg_info_extra x = {tg_mesh_chord_error(&job->surf, job->mesh, job->adj),
                            tg_job_implicit_degree(job), opt->scale, NULL, opt->thickening};
-        if (opt->thickening && !(x.thickening = tg_job_thickening(job, d)))
+        if (opt->thickening && !(x.thickening = tg_job_thickening(job, opt->thickening_points, d)))
             return -1;
         return tg_write_info(o, &job->surf, job->mesh, &job->topo, th, &x, d);
     case TG_FORMAT_OBJ:

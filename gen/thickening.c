@@ -35,9 +35,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Grid points aimed at, and the most the bounding box's shape may push it
- * to (a flat patch needs more along its plane). */
-enum { TARGET_POINTS = 2000000, MAX_POINTS = 6000000 };
+/* The most grid points per point aimed at that the bounding box's shape
+ * may ask for (a flat patch needs more along its plane). */
+enum { MAX_POINTS_PER_TARGET = 3 };
 
 /* The finest cell per bounding-box diagonal, and the chord error of the
  * surface mesh the distances are measured to, per cell. */
@@ -63,14 +63,17 @@ static size_t point_index(const grid *g, int32_t i, int32_t j, int32_t k)
     return (size_t)i + (size_t)g->n[0] * ((size_t)j + (size_t)g->n[1] * (size_t)k);
 }
 
-/* The grid over the box lo..hi grown by two cells: about TARGET_POINTS
- * points, never more than MAX_POINTS.  -1 when memory runs out. */
-static int grid_init(grid *g, const double lo[3], const double hi[3])
+/* The grid over the box lo..hi grown by two cells: about target points,
+ * never more than MAX_POINTS_PER_TARGET times that.  -1 when memory runs
+ * out, -2 when the box is a point or too large for doubles. */
+static int grid_init(grid *g, const double lo[3], const double hi[3], size_t target)
 {
     double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
     double diag = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (!(diag > 0 && diag < 1e150))
+        return -2;          /* a point, or beyond what the grid can hold */
     double c = fmax(diag / MAX_CELLS_PER_DIAGONAL,
-                    cbrt(fmax(e[0], 0) * fmax(e[1], 0) * fmax(e[2], 0) / TARGET_POINTS));
+                    cbrt(fmax(e[0], 0) * fmax(e[1], 0) * fmax(e[2], 0) / (double)target));
     for (;; c *= 1.1) {
         size_t count = 1;
         for (int a = 0; a < 3; a++) {
@@ -78,7 +81,7 @@ static int grid_init(grid *g, const double lo[3], const double hi[3])
             g->origin[a] = lo[a] + 0.5 * (e[a] - c * (g->n[a] - 1));
             count *= (size_t)g->n[a];
         }
-        if (count <= MAX_POINTS) {
+        if (count <= MAX_POINTS_PER_TARGET * target) {
             g->count = count;
             break;
         }
@@ -165,17 +168,17 @@ static void propagate(grid *g, int dir)
             }
 }
 
-/* order: the points by rising distance (ties by index), rank its inverse;
- * a stable radix sort on the float bits (non-negative, so they sort as
+/* order: the points by rising value (ties by index), rank its inverse; a
+ * stable radix sort on the float bits (non-negative, so they sort as
  * integers).  -1 when memory runs out. */
-static int sort_points(const grid *g, uint32_t *order, uint32_t *rank)
+static int sort_points(const grid *g, const float *value, uint32_t *order, uint32_t *rank)
 {
     uint32_t *count = calloc(65536, sizeof *count);
     if (!count)
         return -1;
     for (size_t p = 0; p < g->count; p++) {
         uint32_t key;
-        memcpy(&key, &g->dist[p], sizeof key);
+        memcpy(&key, &value[p], sizeof key);
         rank[p] = key;      /* the key, for now */
     }
     for (int pass = 0; pass < 2; pass++) {
@@ -333,13 +336,7 @@ static void cavity_steps(const grid *g, const uint32_t *order, const uint32_t *r
     }
 }
 
-static int same_betti(const long a[3], const long b[3])
-{
-    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-}
-
-/* What the change from b to after does to the solid, in words (after may
- * equal b when a change undoes itself within AFTER_CELLS). */
+/* What the change from b to after does to the solid, in words. */
 static const char *change_words(const long b[3], const long after[3])
 {
     if (after[2] < b[2])
@@ -350,78 +347,189 @@ static const char *change_words(const long b[3], const long after[3])
         return "a hole closes";
     if (after[2] > b[2])
         return "a new cavity closes off";
-    if (after[1] > b[1])
-        return "a new loop forms";
-    return "the topology changes and changes back";
+    return "a new loop forms";
 }
 
-/* The sweep: reads the Betti numbers at REF_CELLS, finds the first
- * threshold above it where they change, and reads them again AFTER_CELLS
- * past it (right at a change the grid can show a passing state: a thin
- * cavity breaks up before it fills). */
-static void read_sweep(const grid *g, const uint32_t *order, const int8_t *dchi,
-                       const int8_t *db0, const int8_t *db2, tg_thickening *t)
+/* The points in the order of a field and how each changes the Betti
+ * numbers of the sublevel complex. */
+typedef struct {
+    const float *value;     /* per point, >= 0 */
+    uint32_t *order;        /* the points by rising value */
+    int8_t *steps;          /* per rank: chi, then b0, then b2 changes (count each) */
+} sweep;
+
+static void sweep_free(sweep *sw)
 {
-    long b[3] = {0, 0, 0}, ref[3] = {0, 0, 0}, chi = 0;
-    int state = 0;          /* 0 before the reference, 1 before the change, 2 after */
-    double change_at = 0;
-    t->limit = HUGE_VAL;
-    t->resolved = 1;
-    for (size_t k = 1; k <= g->count && state < 3; k++) {
-        chi += dchi[k - 1];
-        b[0] += db0[k - 1];
-        b[2] -= db2[k - 1];
-        b[1] = b[0] + b[2] - chi;
-        double at = g->dist[order[k - 1]];
-        if (k < g->count && g->dist[order[k]] == at)
-            continue;       /* not a threshold: its ties come next */
-        if (state == 0 && at >= REF_CELLS * g->cell) {
-            memcpy(ref, b, sizeof ref);
-            state = 1;
-        } else if (state == 1 && !same_betti(b, ref)) {
-            change_at = at;
-            t->limit = 2 * at;
-            t->resolved = at >= RESOLVED_CELLS * g->cell;
-            state = 2;
+    free(sw->order);
+    free(sw->steps);
+}
+
+static int sweep_build(const grid *g, const float *value, sweep *sw)
+{
+    uint32_t *rank = malloc(g->count * sizeof *rank);
+    uint32_t *up = malloc((g->count + 1) * sizeof *up);
+    sw->value = value;
+    sw->order = malloc(g->count * sizeof *sw->order);
+    sw->steps = calloc(3 * g->count, 1);
+    int rc = -1;
+    if (sw->order && rank && up && sw->steps && sort_points(g, value, sw->order, rank) == 0) {
+        euler_steps(g, rank, sw->steps);
+        part_steps(g, sw->order, rank, up, sw->steps + g->count);
+        cavity_steps(g, sw->order, rank, up, sw->steps + 2 * g->count);
+        rc = 0;
+    }
+    free(rank);
+    free(up);
+    if (rc)
+        sweep_free(sw);
+    return rc;
+}
+
+/* Walks the thresholds in rising order: after each tie group (value at),
+ * b holds the Betti numbers of the complex of the points <= at. */
+typedef struct {
+    const grid *g;
+    const sweep *sw;
+    size_t k;               /* points taken */
+    long b[3], chi;
+    double at;
+} walk;
+
+static int walk_next(walk *w)
+{
+    const grid *g = w->g;
+    const sweep *sw = w->sw;
+    if (w->k == g->count)
+        return 0;
+    do {
+        size_t r = w->k++;
+        w->chi += sw->steps[r];
+        w->b[0] += sw->steps[g->count + r];
+        w->b[2] -= sw->steps[2 * g->count + r];
+        w->at = sw->value[sw->order[r]];
+    } while (w->k < g->count && sw->value[sw->order[w->k]] == w->at);
+    w->b[1] = w->b[0] + w->b[2] - w->chi;
+    return 1;
+}
+
+static int same_betti(const long a[3], const long b[3])
+{
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
+/* The Betti numbers of the complex of the points with value <= t. */
+static void betti_at(const grid *g, const sweep *sw, double t, long b[3])
+{
+    walk w = {g, sw, 0, {0, 0, 0}, 0, 0};
+    memset(b, 0, 3 * sizeof *b);
+    while (w.k < g->count && sw->value[sw->order[w.k]] <= t && walk_next(&w))
+        memcpy(b, w.b, 3 * sizeof *b);
+}
+
+/* The first threshold >= from whose Betti numbers differ from ref, or
+ * HUGE_VAL; after gets the first numbers after it that hold for
+ * AFTER_CELLS.  A change that comes back to ref and stays there that long
+ * is the grid's, not the shape's, and is passed over: the thin tip of a
+ * cavity that narrows to a singular point breaks off as a speck of a cell
+ * or two and fills at once.  Right at a real change the grid can show
+ * passing states (a thin cavity is punctured and breaks up before it
+ * fills), hence the wait for numbers that hold. */
+static double first_change(const grid *g, const sweep *sw, double from, const long ref[3],
+                           long after[3])
+{
+    walk w = {g, sw, 0, {0, 0, 0}, 0, 0};
+    double change = HUGE_VAL, since = 0;
+    long cur[3] = {0, 0, 0};
+    while (walk_next(&w)) {
+        if (isinf(change)) {
+            if (w.at >= from && !same_betti(w.b, ref)) {
+                change = since = w.at;
+                memcpy(cur, w.b, sizeof cur);
+            }
+            continue;
         }
-        if (state == 2 && (at >= change_at + AFTER_CELLS * g->cell || k == g->count)) {
-            t->change = change_words(ref, b);
-            for (int a = 0; a < 3; a++)
-                t->after[a] = (uint32_t)b[a];
-            state = 3;
+        if (!same_betti(w.b, cur)) {
+            memcpy(cur, w.b, sizeof cur);
+            since = w.at;
+        }
+        if (w.at >= since + AFTER_CELLS * g->cell) {
+            if (!same_betti(cur, ref))
+                break;
+            change = HUGE_VAL;      /* undone: look on */
         }
     }
+    memcpy(after, isinf(change) ? w.b : cur, sizeof cur);
+    return change;
+}
+
+/* The surface's own sweep: its topology at REF_CELLS and the first change. */
+static void read_surface(const grid *g, const sweep *sw, tg_thickening *t)
+{
+    long ref[3], after[3];
+    betti_at(g, sw, REF_CELLS * g->cell, ref);
+    double at = first_change(g, sw, REF_CELLS * g->cell, ref, after);
+    t->limit = 2 * at;
+    t->resolved = isinf(at) || at >= RESOLVED_CELLS * g->cell;
+    t->change = isinf(at) ? NULL : change_words(ref, after);
+    for (int a = 0; a < 3; a++)
+        t->after[a] = isinf(at) ? 0 : (uint32_t)after[a];
     t->parts = (uint32_t)ref[0];
     t->holes = (uint32_t)ref[1];
     t->cavities = (uint32_t)ref[2];
     t->shells = t->parts + t->cavities;
     t->euler = 2 * (ref[0] - ref[1] + ref[2]);
+    t->cell = g->cell;
 }
 
-static int sweep(grid *g, tg_thickening *t)
+/* The distance to the union of the balls of radius reach at the centres
+ * and the surface, clamped at 0 (inside a ball). */
+static void union_field(const grid *g, const tg_thickening_balls *bl, double reach, float *f)
 {
-    uint32_t *order = malloc(g->count * sizeof *order);
-    uint32_t *rank = malloc(g->count * sizeof *rank);
-    uint32_t *up = malloc((g->count + 1) * sizeof *up);
-    int8_t *steps = calloc(3 * g->count, 1);
-    int rc = -1;
-    if (order && rank && up && steps && sort_points(g, order, rank) == 0) {
-        euler_steps(g, rank, steps);
-        part_steps(g, order, rank, up, steps + g->count);
-        cavity_steps(g, order, rank, up, steps + 2 * g->count);
-        read_sweep(g, order, steps, steps + g->count, steps + 2 * g->count, t);
-        rc = 0;
+    for (int32_t k = 0; k < g->n[2]; k++)
+        for (int32_t j = 0; j < g->n[1]; j++)
+            for (int32_t i = 0; i < g->n[0]; i++) {
+                size_t p = point_index(g, i, j, k);
+                double x[3], v = g->dist[p];
+                grid_point(g, i, j, k, x);
+                for (uint32_t b = 0; b < bl->nballs; b++)
+                    v = fmin(v, dist3(x, &bl->centre[3 * (size_t)b]) - reach);
+                f[p] = (float)fmax(v, 0);
+            }
+}
+
+/* Each level's first thickness (in its range, below the surface's limit)
+ * at which the union with its balls changes the surface's topology. */
+static int read_balls(const grid *g, const tg_thickening *t, const tg_thickening_balls *bl)
+{
+    long ref[3] = {t->parts, t->holes, t->cavities}, b[3], after[3];
+    float *f = malloc(g->count * sizeof *f);
+    if (!f)
+        return -1;
+    for (int l = 0; l < bl->nlevels; l++) {
+        double lo = bl->lo[l], hi = fmin(bl->hi[l], t->limit);
+        bl->first[l] = bl->hi[l];
+        if (!(lo < hi))
+            continue;       /* past the surface's own limit */
+        sweep sw;
+        union_field(g, bl, bl->reach[l], f);
+        if (sweep_build(g, f, &sw)) {
+            free(f);
+            return -1;
+        }
+        double from = fmax(lo / 2, REF_CELLS * g->cell);
+        betti_at(g, &sw, from, b);
+        double at = same_betti(b, ref) ? first_change(g, &sw, from, ref, after) : from;
+        if (2 * at < hi)
+            bl->first[l] = fmax(lo, 2 * at);
+        sweep_free(&sw);
     }
-    free(order);
-    free(rank);
-    free(up);
-    free(steps);
-    return rc;
+    free(f);
+    return 0;
 }
 
-int tg_thickening_compute(const tg_surface *s, tg_thickening *t, tg_diag *d)
+/* The distance grid of s: exact near a fine mesh, carried outward. */
+static int distance_grid(const tg_surface *s, size_t target, grid *g, tg_diag *d)
 {
-    memset(t, 0, sizeof *t);
     tg_mesh_options coarse = {.tolerance = 1e-2};
     tg_mesh *m = tg_mesh_build(s, &coarse, d);
     if (!m)
@@ -437,28 +545,44 @@ int tg_thickening_compute(const tg_surface *s, tg_thickening *t, tg_diag *d)
         hi[i % 3] = fmax(hi[i % 3], m->pos[i]);
     }
     tg_mesh_free(m);
+    int rc = grid_init(g, lo, hi, target);
+    if (rc == -2)
+        tg_diag_plain(d, "%s has no extent to thicken (its bounding box is a point or too large)",
+                      tg_surface_name(s));
+    if (rc)
+        return -1;
+    tg_mesh_options fine = {.tolerance_abs = MESH_ERROR_PER_CELL * g->cell};
+    if (!(m = tg_mesh_build(s, &fine, d)))
+        return -1;
+    seed(g, m);
+    tg_mesh_free(m);
+    for (int pass = 0; pass < 2; pass++) {
+        propagate(g, 1);
+        propagate(g, -1);
+    }
+    free(g->near);
+    g->near = NULL;
+    for (size_t p = 0; p < g->count; p++)
+        g->dist[p] = sqrtf(g->dist[p]);
+    return 0;
+}
+
+int tg_thickening_compute(const tg_surface *s, const tg_thickening_balls *balls,
+                          uint32_t points, tg_thickening *t, tg_diag *d)
+{
+    memset(t, 0, sizeof *t);
     grid g = {0};
-    int rc = -1;
-    if (grid_init(&g, lo, hi) == 0) {
-        tg_mesh_options fine = {.tolerance_abs = MESH_ERROR_PER_CELL * g.cell};
-        m = tg_mesh_build(s, &fine, d);
-        if (m) {
-            seed(&g, m);
-            tg_mesh_free(m);
-            for (int pass = 0; pass < 2; pass++) {
-                propagate(&g, 1);
-                propagate(&g, -1);
-            }
-            free(g.near);
-            g.near = NULL;
-            for (size_t p = 0; p < g.count; p++)
-                g.dist[p] = sqrtf(g.dist[p]);
-            rc = sweep(&g, t);
-            t->cell = g.cell;
-        }
+    sweep sw;
+    size_t target = points ? (points < 1000 ? 1000 : points) : TG_THICKENING_POINTS;
+    int rc = distance_grid(s, target, &g, d);
+    if (rc == 0 && (rc = sweep_build(&g, g.dist, &sw)) == 0) {
+        read_surface(&g, &sw, t);
+        sweep_free(&sw);
+        if (balls)
+            rc = read_balls(&g, t, balls);
     }
     if (rc)
-        tg_diag_plain(d, "out of memory");   /* unless the mesh said why first */
+        tg_diag_plain(d, "out of memory");   /* unless a stage said why first */
     free(g.dist);
     free(g.near);
     return rc;

@@ -443,9 +443,29 @@ typedef struct {
     double cell;            /* the grid's spacing */
 } tg_thickening;
 
-/* Fills *t for s.  Returns 0, or -1 with d set when the surface meets
- * infinity or memory runs out.  About a second on a 2 M point grid. */
-int tg_thickening_compute(const tg_surface *s, tg_thickening *t, tg_diag *d);
+/* Balls at singular points, as the printable unions add them (README,
+ * "Printable unions"): level l (of nlevels) is used for thicknesses h in
+ * [lo[l], hi[l]), with balls of radius reach[l] + h/2 at the nballs
+ * centres (3 each, scale 1).  first[l] gets the smallest such h below the
+ * surface's own limit at which the union of the thickened surface and the
+ * balls has other Betti numbers than the thickened surface (a ball fills
+ * a cavity or closes a hole), hi[l] when there is none. */
+typedef struct {
+    const double *centre;
+    uint32_t nballs;
+    int nlevels;
+    const double *reach, *lo, *hi;
+    double *first;
+} tg_thickening_balls;
+
+/* Fills *t for s, and balls->first when balls is not NULL (one more sweep
+ * per level), on a grid of about `points` points (0: TG_THICKENING_POINTS;
+ * at least 1000; the cell grows as the cube root of fewer).  Returns 0, or
+ * -1 with d set when the surface meets infinity or memory runs out.  About
+ * a second per sweep of 2 M points. */
+#define TG_THICKENING_POINTS 2000000
+int tg_thickening_compute(const tg_surface *s, const tg_thickening_balls *balls,
+                          uint32_t points, tg_thickening *t, tg_diag *d);
 
 /* ---- writers ------------------------------------------------------------ */
 
@@ -468,6 +488,7 @@ typedef struct {
     int merge;              /* offset solids: built above the thickening limit
                                too (then cavities fill or sheets merge);
                                0: refused there */
+    uint32_t thickening_points; /* the thickening's grid (0: TG_THICKENING_POINTS) */
 } tg_write_options;
 
 /* The printable solid at a thickness h:
@@ -542,6 +563,9 @@ typedef struct {
     const char *why;
     const tg_thickening *thickening;    /* its limit caps the module's
                                            thickness; NULL: not computed */
+    const double *ball_limit;   /* per level: where its balls change the
+                                   topology (tg_thickening_balls.first);
+                                   NULL: not computed */
 } tg_scad_print;
 #define TG_SCAD_PRINT_TOLERANCE 3e-4
 /* ... refused beyond this many triangles (the union would be slow in
@@ -635,9 +659,11 @@ const tg_topology *tg_job_topology(const tg_job *job);
 const tg_shell *tg_job_shell(tg_job *job, tg_diag *d);
 const tg_thickness *tg_job_thickness(tg_job *job, tg_diag *d);
 
-/* The thickened surface's topology and limit (tg_thickening_compute),
- * computed on first use.  NULL with d set when it cannot be. */
-const tg_thickening *tg_job_thickening(tg_job *job, tg_diag *d);
+/* The thickened surface's topology and limit (tg_thickening_compute on
+ * about `points` grid points), computed on first use (with the printable
+ * union's balls when the library needed them first).  NULL with d set when
+ * it cannot be. */
+const tg_thickening *tg_job_thickening(tg_job *job, uint32_t points, tg_diag *d);
 
 /* The offset solid at opt's thickness and scale (tg_solid_build), built on
  * first use; refused above the thickening limit unless opt->merge (asked at another thickness or scale, it is built again and

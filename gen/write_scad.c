@@ -500,9 +500,11 @@ static double topology_limit(const tg_scad_print *p)
     return p->thickening ? p->thickening->limit : HUGE_VAL;
 }
 
-/* One level: [limit, [reach per ball], [piece faces, ...]], each piece's
- * faces clockwise from outside into concat(b + u, b - u). */
-static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, int last)
+/* One level: [limit, [reach per ball], [piece faces, ...], first], each
+ * piece's faces clockwise from outside into concat(b + u, b - u); first:
+ * the thickness from which its balls change the topology. */
+static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, double first,
+                      int last)
 {
     tg_buf_str(b, "[");
     tg_buf_double(b, l->limit);
@@ -528,19 +530,23 @@ static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, int l
         }
         tg_buf_str(b, k + 1 < l->npieces ? "],\n" : "]\n");
     }
-    tg_buf_str(b, last ? "]]\n" : "]],\n");
+    tg_buf_str(b, "], ");
+    tg_buf_double(b, first);
+    tg_buf_str(b, last ? "]\n" : "],\n");
 }
 
 /* The vertex normals of the print mesh (zero where singular: those
  * vertices are in no piece). */
-static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg_pieces *pc)
+static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg_pieces *pc,
+                           const double *first)
 {
     put_vectors(b, id, "print_points", m->pos, m->nverts);
     put_vectors(b, id, "print_normals", m->vnormal, m->nverts);
     put_vectors(b, id, "print_centres", pc->centre, pc->nballs);
     put_function(b, id, "print_levels");
     for (int i = 0; i < pc->nlevels; i++)
-        put_level(b, &pc->level[i], pc->nballs, i + 1 == pc->nlevels);
+        put_level(b, &pc->level[i], pc->nballs, first ? first[i] : pc->level[i].limit,
+                  i + 1 == pc->nlevels);
     tg_buf_str(b, "];\n");
 }
 
@@ -577,7 +583,8 @@ static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const 
 }
 
 /* toric_NAME_thickening_limit: the constant at scale 1 and the function. */
-static void put_topology_limit(tg_out *o, const char *id, double lim, double s)
+static void put_topology_limit(tg_out *o, const char *id, double lim, const char *change,
+                               double s)
 {
     tg_out_printf(o, "\n// The thickness at scale 1 at which the points within thickness/2 of the\n"
                      "// surface change topology (1 / 0: never).\ntoric_%s_thickening_limit = ", id);
@@ -588,13 +595,14 @@ static void put_topology_limit(tg_out *o, const char *id, double lim, double s)
     tg_out_printf(o, ";\n\nfunction toric_%s_thickening_limit(scale = ", id);
     tg_out_double(o, s);
     tg_out_printf(o, ") = scale * toric_%s_thickening_limit;\n", id);
+    tg_out_printf(o, "\n_toric_%s_thickening_change = \"%s\";\n", id, change ? change : "never");
 }
 
 static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, double s, double t)
 {
     const tg_pieces *pc = p->pieces;
     double lim = print_limit(pc);
-    put_topology_limit(o, id, topology_limit(p), s);
+    put_topology_limit(o, id, topology_limit(p), p->thickening ? p->thickening->change : NULL, s);
     tg_out_printf(o, "\ntoric_%s_print_max_thickness = ", id);
     tg_out_double(o, lim);
     tg_out_printf(o, ";\n\nfunction toric_%s_print_max_thickness(scale = ", id);
@@ -612,38 +620,44 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
                      "    len(l[1]) == 0 ? 0 : scale * max(l[1]) + thickness / 2;\n", id, id);
     tg_out_printf(o, "\nmodule toric_%s_print", id);
     put_defaults(o, s, t);
-    tg_out_printf(o, ", ball = 0) {\n"
-                     "    assert(is_num(scale) && scale > 0,\n"
-                     "           str(\"toric_%s_print: scale = \", scale, \" must be a positive number\"));\n"
-                     "    assert(is_num(thickness) && thickness > 0 && thickness < toric_%s_print_max_thickness(scale),\n"
-                     "           str(\"toric_%s_print: thickness = \", thickness, \" is outside the range 0 < thickness < \",\n"
-                     "               toric_%s_print_max_thickness(scale), \" at scale = \", scale,\n"
-                     "               \" (beyond it a piece's offset would reach its smallest radius of curvature)\"));\n"
-                     "    assert(thickness < toric_%s_thickening_limit(scale),\n"
-                     "           str(\"toric_%s_print: thickness = \", thickness, \" is not below \",\n"
-                     "               toric_%s_thickening_limit(scale), \" at scale = \", scale,\n"
-                     "               \", where the points within thickness/2 of the surface change topology\",\n"
-                     "               \" (%s): the solid would not be a thickened copy of it\"));\n"
-                     "    min_ball = toric_%s_print_min_ball(scale, thickness);\n"
-                     "    assert(is_num(ball) && (ball == 0 || ball >= min_ball),\n"
-                     "           str(\"toric_%s_print: ball = \", ball, \" must be 0 (the smallest) or at least \",\n"
-                     "               min_ball, \" to hold the faces cut around the singular points\"));\n"
-                     "    l = _toric_%s_print_levels()[toric_%s_print_level(scale, thickness)];\n"
-                     "    b = scale * _toric_%s_print_points();\n"
-                     "    u = (thickness / 2) * _toric_%s_print_normals();\n"
-                     "    p = concat(b + u, b - u);\n"
-                     "    r = ball > 0 ? ball : min_ball;\n"
-                     "    union() {\n"
-                     "        for (f = l[2])\n"
-                     "            polyhedron(points = p, faces = f, convexity = 10);\n"
-                     "        // a 32-gon sphere lies inside its radius: grown to hold r\n"
-                     "        for (c = _toric_%s_print_centres())\n"
-                     "            translate(scale * c)\n"
-                     "                sphere(r = r / (cos(180 / 32) * cos(180 / 32)), $fn = 32);\n"
-                     "    }\n}\n",
-                  id, id, id, id, id, id, id,
-                  p->thickening && p->thickening->change ? p->thickening->change : "never", id, id,
-                  id, id, id, id, id);
+    put_with_id(o, ", ball = 0, merge = false) {\n"
+                   "    assert(is_num(scale) && scale > 0,\n"
+                   "           str(\"toric_@_print: scale = \", scale, \" must be a positive number\"));\n"
+                   "    assert(is_num(thickness) && thickness > 0 && thickness < toric_@_print_max_thickness(scale),\n"
+                   "           str(\"toric_@_print: thickness = \", thickness, \" is outside the range 0 < thickness < \",\n"
+                   "               toric_@_print_max_thickness(scale), \" at scale = \", scale,\n"
+                   "               \" (beyond it a piece's offset would reach its smallest radius of curvature)\"));\n"
+                   "    assert(merge || thickness < toric_@_thickening_limit(scale),\n"
+                   "           str(\"toric_@_print: thickness = \", thickness, \" is not below \",\n"
+                   "               toric_@_thickening_limit(scale), \" at scale = \", scale,\n"
+                   "               \", where the points within thickness/2 of the surface change topology (\",\n"
+                   "               _toric_@_thickening_change, \"): the solid would not be a thickened\",\n"
+                   "               \" copy of it; a thinner wall, or merge = true to make it anyway\"));\n"
+                   "    min_ball = toric_@_print_min_ball(scale, thickness);\n"
+                   "    assert(is_num(ball) && (ball == 0 || ball >= min_ball),\n"
+                   "           str(\"toric_@_print: ball = \", ball, \" must be 0 (the smallest) or at least \",\n"
+                   "               min_ball, \" to hold the faces cut around the singular points\"));\n"
+                   "    l = _toric_@_print_levels()[toric_@_print_level(scale, thickness)];\n"
+                   "    r = ball > 0 ? ball : min_ball;\n"
+                   "    // l[3]: from this thickness on the level's smallest balls fill a\n"
+                   "    // cavity or close a hole of the thickened surface\n"
+                   "    assert(merge || thickness < scale * l[3],\n"
+                   "           str(\"toric_@_print: thickness = \", thickness, \" at scale = \", scale,\n"
+                   "               \": the balls at the singular points (radius \", r, \") change the solid's\",\n"
+                   "               \" topology from thickness \", scale * l[3], \" on (they fill a cavity or close\",\n"
+                   "               \" a hole of the thickened surface); a thinner wall, or merge = true to make\",\n"
+                   "               \" it anyway\"));\n"
+                   "    b = scale * _toric_@_print_points();\n"
+                   "    u = (thickness / 2) * _toric_@_print_normals();\n"
+                   "    p = concat(b + u, b - u);\n"
+                   "    union() {\n"
+                   "        for (f = l[2])\n"
+                   "            polyhedron(points = p, faces = f, convexity = 10);\n"
+                   "        // a 32-gon sphere lies inside its radius: grown to hold r\n"
+                   "        for (c = _toric_@_print_centres())\n"
+                   "            translate(scale * c)\n"
+                   "                sphere(r = r / (cos(180 / 32) * cos(180 / 32)), $fn = 32);\n"
+                   "    }\n}\n", id);
 }
 
 static void put_print(tg_out *o, tg_buf *b, const char *id, const tg_scad_print *p, double s,
@@ -652,7 +666,7 @@ static void put_print(tg_out *o, tg_buf *b, const char *id, const tg_scad_print 
     put_print_header(o, id, p->mesh, p->pieces, p->thickening);
     put_print_code(o, id, p, s, t);
     tg_buf_init(b, o);
-    put_print_data(b, id, p->mesh, p->pieces);
+    put_print_data(b, id, p->mesh, p->pieces, p->ball_limit);
     tg_buf_flush(b);
 }
 

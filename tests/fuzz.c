@@ -233,6 +233,7 @@ static void write_all(tg_job *job)
     /* a coarse printable union: at its own tolerance it takes seconds
      * (tests/print.sh checks those) */
     wo.print_tolerance = 1e-2;
+    wo.thickening_points = 4000;     /* the printable union's sweeps, coarse */
     write_one(job, TG_FORMAT_INFO, &wo);
     write_one(job, TG_FORMAT_OBJ, &wo);
     write_one(job, TG_FORMAT_STL, &wo);

@@ -45,6 +45,13 @@
 #                         module hands over where its own shell is no solid
 #                         (a display surface, and a patch whose singular
 #                         corners limit its shell)
+#   print-refuse-NAME-K   the module refuses H where its balls would change
+#                         the topology (the checks then take merge = true)
+#   print-faithful-NAME-K the union has the shells and Euler characteristic
+#                         of the points within H/2 of the surface
+#                         (build/solidcheck --topology, its own grid count)
+#                         where the module takes H, other ones where it
+#                         refuses H
 #   print-assert-*        the asserts refuse a thickness at the limit, a
 #                         ball below toric_NAME_print_min_ball and a thickness
 #                         past the thickening limit
@@ -83,16 +90,26 @@ render() {
         ! grep -qE 'WARNING|ERROR' "$out.log"
 }
 
-# one_thickness NAME SPEC K H DIAG: every check of toric_NAME_print(20, H)
+# one_thickness NAME SPEC K H DIAG: every check of toric_NAME_print(20, H);
+# where the module refuses H because its balls would change the topology,
+# of the union it makes with merge = true
 one_thickness() {
     local n=$1 spec=$2 k=$3 h=$4 diag=$5 stl=$TMP/print-$1-$3.stl c=$TMP/print-$1-$3.check ball v mc lim amb
+    local merge="" t=$TMP/print-$1-$3.exact
     if ! render "$n" "$stl" "toric_${n}_print(scale = $SCALE, thickness = $h);" \
         "echo(ball = toric_${n}_print_min_ball($SCALE, $h));"; then
-        fail "print-$n-$k" "$(grep -m2 -E 'WARNING|ERROR' "$stl.log" || tail -2 "$stl.log")"
-        return 1
+        if grep -q "change the solid's topology" "$stl.log" && [ ! -s "$stl" ]; then
+            merge=", merge = true"
+            pass "print-refuse-$n-$k" "H = $h: $(grep -o 'change the solid.s topology from thickness [0-9.]*' "$stl.log")"
+        fi
+        if [ -z "$merge" ] || ! render "$n" "$stl" "toric_${n}_print(scale = $SCALE, thickness = $h$merge);" \
+            "echo(ball = toric_${n}_print_min_ball($SCALE, $h));"; then
+            fail "print-$n-$k" "$(grep -m2 -E 'WARNING|ERROR' "$stl.log" || tail -2 "$stl.log")"
+            return 1
+        fi
     fi
     ball=$(sed -n 's/^ECHO: ball = //p' "$stl.log")
-    pass "print-$n-$k" "H = $h, ball $ball, $(sed -n 's/^Total rendering time: //p' "$stl.log")"
+    pass "print-$n-$k" "H = $h${merge:+ (merge)}, ball $ball, $(sed -n 's/^Total rendering time: //p' "$stl.log")"
     build/solidcheck "$spec" "$h" $SCALE "$stl" 2 "$ball" >"$c" 2>&1 || { fail "print-topo-$n-$k" "$(tail -2 "$c")"; return 1; }
     set -- "$(key voxel_shells "$c")" "$(key voxel_euler "$c")"
     amb=$(sed -n 's/^voxel_ambiguous: //p' "$c")
@@ -103,6 +120,20 @@ one_thickness() {
         pass "print-topo-$n-$k" "$1 shells, euler $2 (as sampled), no facets crossing"
     else
         fail "print-topo-$n-$k" "bad edges $(key bad_edges "$c"), shells $(key shells "$c"), euler $(key euler "$c"), crossing pairs $(key self_intersections "$c") (sampled: $1 shells, euler $2; want 0 crossing)"
+    fi
+    # the module's solid is a thickened copy of the surface: the same shells
+    # and Euler characteristic as solidcheck's own count of the points within
+    # H/2 of the exact surface; a merged one (refused without merge) is not
+    build/solidcheck --topology "$spec" "$h" $SCALE >"$t" 2>&1
+    set -- "$(key voxel_shells "$t")" "$(key voxel_euler "$t")"
+    if [ -z "$1" ]; then
+        pass "print-faithful-$n-$k" "not compared: the exact set's grid count is ambiguous ($(key voxel_ambiguous "$t"))"
+    elif [ -z "$merge" ] && [ "$(key shells "$c") $(key euler "$c")" = "$1 $2" ]; then
+        pass "print-faithful-$n-$k" "$1 shells, euler $2, as the points within H/2 of the surface"
+    elif [ -n "$merge" ] && [ "$(key shells "$c") $(key euler "$c")" != "$1 $2" ]; then
+        pass "print-faithful-$n-$k" "refused without merge: the union has $(key shells "$c") shells, euler $(key euler "$c"), the points within H/2 $1, $2"
+    else
+        fail "print-faithful-$n-$k" "union${merge:+ (merge)}: $(key shells "$c") shells, euler $(key euler "$c"); the points within H/2 of the surface: $1, $2"
     fi
     v=$(admesh_ok "print-admesh-$n-$k" "$stl" "$(key shells "$c")") &&
         pass "print-admesh-$n-$k" "$(key shells "$c") parts, volume $v"

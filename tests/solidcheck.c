@@ -49,8 +49,9 @@
  *   solidcheck --topology SPEC THICKNESS SCALE
  *
  * prints only the grid count of the exact set (no STL): voxel_shells and
- * voxel_euler where cells of h/4 and h/6 agree, else voxel_ambiguous.  The
- * check of the generator's thickening limit (tests/thickening.sh). */
+ * voxel_euler where cells of h/4 and h/6 agree, else voxel_ambiguous;
+ * single-cell voids are filled first (fill_specks).  The check of the
+ * generator's thickening limits (tests/thickening.sh, tests/print.sh). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -513,7 +514,34 @@ static long cubical_euler(const uint8_t *occ, const int n[3])
 /* Shells (boundary components: pairs of a solid and an empty component
  * that touch) and Euler characteristic (2 chi of the solid) of the shape
  * sampled on a grid of cells about h/4 across. */
-static void voxel_topology(const shape *a, vec lo, vec hi, double cells, long *shells, long *euler)
+/* Fills the empty components (6 neighbours) of fewer than SPECK_CELLS
+ * cells that do not reach the border: single-cell voids, which the grid
+ * samples no better than the marching does (the tip of a cavity that
+ * narrows to a horn point comes out as such specks: the 1-horn cyclide's
+ * at H/6 on a 2 % wall). */
+enum { SPECK_CELLS = 2 };
+static void fill_specks(uint8_t *occ, int32_t *lab, const int n[3])
+{
+    long total = (long)n[0] * n[1] * n[2];
+    int32_t ne = label(occ, lab, n, 0, 0);
+    long *size = calloc((size_t)ne + 1, sizeof *size);
+    uint8_t *border = calloc((size_t)ne + 1, 1);
+    for (long c = 0; c < total; c++) {
+        if (lab[c] < 0)
+            continue;
+        int x = (int)(c % n[0]), y = (int)(c / n[0] % n[1]), z = (int)(c / ((long)n[0] * n[1]));
+        size[lab[c]]++;
+        border[lab[c]] |= x == 0 || y == 0 || z == 0 || x == n[0] - 1 || y == n[1] - 1 || z == n[2] - 1;
+    }
+    for (long c = 0; c < total; c++)
+        if (lab[c] >= 0 && !border[lab[c]] && size[lab[c]] < SPECK_CELLS)
+            occ[c] = 1;
+    free(size);
+    free(border);
+}
+
+static void voxel_topology(const shape *a, vec lo, vec hi, double cells, int specks, long *shells,
+                           long *euler)
 {
     double g = a->h / cells;
     int n[3];
@@ -536,6 +564,8 @@ static void voxel_topology(const shape *a, vec lo, vec hi, double cells, long *s
                 vec p = {lo.x + (x + 0.5) * g, lo.y + (y + 0.5) * g, lo.z + (z + 0.5) * g};
                 occ[((long)z * n[1] + y) * n[0] + x] = (uint8_t)inside(a, p);
             }
+    if (specks)
+        fill_specks(occ, le, n);
     int32_t ns = label(occ, ls, n, 1, 1), ne = label(occ, le, n, 0, 0);
     uint8_t *pair = calloc((size_t)ns * (size_t)ne + 1, 1);
     for (long c = 0; c < total; c++)
@@ -594,8 +624,8 @@ static int topology_only(const tgrid *surf, const vec *sv, uint32_t nv, double h
     hi = vadd(hi, (vec){0.55 * h, 0.55 * h, 0.55 * h});
     shape a = {surf, NULL, 0, NULL, 0, h, -1};
     long vs, ve, ws, we;
-    voxel_topology(&a, lo, hi, 4, &vs, &ve);
-    voxel_topology(&a, lo, hi, 6, &ws, &we);
+    voxel_topology(&a, lo, hi, 4, 1, &vs, &ve);
+    voxel_topology(&a, lo, hi, 6, 1, &ws, &we);
     if (vs == ws && ve == we)
         printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
     else
@@ -689,10 +719,10 @@ int main(int argc, char **argv)
         shape a = {&surf, &rim, nrim, sing, ns, h, ball};
         long vs, ve, ws, we;
         double cells = getenv("SOLIDCHECK_CELLS") ? atof(getenv("SOLIDCHECK_CELLS")) : 4;
-        voxel_topology(&a, lo, hi, cells, &vs, &ve);
+        voxel_topology(&a, lo, hi, cells, 0, &vs, &ve);
         ws = vs, we = ve;   /* the finer grid only to confirm a disagreement */
         if (vs != shells || ve != (long)s.nv - edges + (long)s.nf)
-            voxel_topology(&a, lo, hi, 1.5 * cells, &ws, &we);
+            voxel_topology(&a, lo, hi, 1.5 * cells, 0, &ws, &we);
         if (vs == ws && ve == we)
             printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
         else

@@ -40,10 +40,12 @@ make -s build/solidcheck >"$TMP/make.log" 2>&1 || { fail thickening-build "$(tai
 key() { sed -n "s/^$1: //p" | head -1; }
 calc() { awk "BEGIN { print $1 }"; }
 
-# exact NAME SPEC WANT_LIMIT WANT_CHANGE [-D ...]: the closed-form case
+# exact NAME SPEC WANT_LIMIT WANT_CHANGE LOW [-D ...]: the closed-form case:
+# the limit within two cells above WANT_LIMIT and two cells or the share
+# LOW of it below (early is the safe side)
 exact() {
-    local n=$1 spec=$2 want=$3 change=$4 out lim cell got
-    shift 4
+    local n=$1 spec=$2 want=$3 change=$4 low=$5 out lim cell got
+    shift 5
     want "thickening-exact-$n" || return 0
     if ! out=$("$TG" info "$spec" --thickening "$@" 2>&1); then
         fail "thickening-exact-$n" "$(echo "$out" | tail -2)"
@@ -57,20 +59,23 @@ exact() {
             *) fail "thickening-exact-$n" "limit $lim, want none" ;; esac
         return
     fi
-    if [ "$(calc "($lim - $want) <= 2 * $cell && ($want - $lim) <= 2 * $cell")" = 1 ] &&
+    if [ "$(calc "($lim - $want) <= 2 * $cell && ($want - $lim) <= 2 * $cell + $low * $want")" = 1 ] &&
         [ "$got" = "$change" ]; then
         pass "thickening-exact-$n" "limit $lim, exact $want, cell $cell, $got"
     else
         fail "thickening-exact-$n" "limit $lim ($got), exact $want ($change), cell $cell"
     fi
 }
-exact sphere scenes/sphere.toric 2 "a cavity fills"
-exact torus scenes/torus.toric 2 "a hole closes"                    # R 4, r 3
-exact thin-torus scenes/torus.toric 2 "a cavity fills" -D d=1       # R 4, r 1
-exact fat-torus scenes/torus.toric 3 "a hole closes" -D d=2.5       # R 4, r 2.5
-exact spindle-torus scenes/spindle_cyclide.toric 2 "a cavity fills" -D a=2 -D b=2 -D d=3
-exact spindle-torus-tube scenes/spindle_cyclide.toric 4 "a cavity fills" -D a=2 -D b=2 -D d=5
-exact plane scenes/plane.toric none ""
+exact sphere scenes/sphere.toric 2 "a cavity fills" 0
+exact torus scenes/torus.toric 2 "a hole closes" 0                  # R 4, r 3
+exact thin-torus scenes/torus.toric 2 "a cavity fills" 0 -D d=1     # R 4, r 1
+exact fat-torus scenes/torus.toric 3 "a hole closes" 0 -D d=2.5     # R 4, r 2.5
+exact spindle-torus scenes/spindle_cyclide.toric 2 "a cavity fills" 0 -D a=2 -D b=2 -D d=3
+# R 2, r 5: the tube's inside is a long thin crescent turned about the axis;
+# in its last cells of thickness the grid punctures it (a sheet thinner than
+# a cell) and the change is seen up to 15 % early
+exact spindle-torus-tube scenes/spindle_cyclide.toric 4 "a cavity fills" 0.15 -D a=2 -D b=2 -D d=5
+exact plane scenes/plane.toric none "" 0
 
 # grid NAME SPEC: solidcheck's counts below and above the generator's limit
 grid() {

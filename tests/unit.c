@@ -533,7 +533,7 @@ TEST(empty_input_every_entry_point)
     tg_pieces_free(&pc);
     tg_thickening tk;
     memset(&d, 0, sizeof d);
-    CHECK(tg_thickening_compute(NULL, &tk, &d) == -1 && d.set);
+    CHECK(tg_thickening_compute(NULL, NULL, 0, &tk, &d) == -1 && d.set);
 }
 
 /* The unit sphere thickened is a shell (one part, one cavity) until the
@@ -543,10 +543,27 @@ TEST(thickened_sphere_fills_at_its_diameter)
     tg_diag d = {0};
     tg_job *job = job_of(sphere_spec, 2, 2, &d);
     tg_thickening t;
-    CHECK(job && !tg_thickening_compute(tg_job_surface(job), &t, &d));
+    CHECK(job && !tg_thickening_compute(tg_job_surface(job), NULL, 0, &t, &d));
     CHECK(t.parts == 1 && t.holes == 0 && t.cavities == 1 && t.shells == 2 && t.euler == 4);
     CHECK(fabs(t.limit - 2) <= 2 * t.cell && t.resolved && t.cell > 0 && t.cell < 0.05);
     CHECK(t.after[0] == 1 && t.after[1] == 0 && t.after[2] == 0 && !strcmp(t.change, "a cavity fills"));
+    tg_job_free(job);
+}
+
+/* Balls of radius 0.8 + h/2 at the unit sphere's poles meet at its centre
+ * at h = 0.4: the union's cavity turns from a ball into a solid ring
+ * there.  A level above the sphere's own limit (h = 2) is not swept. */
+TEST(thickening_balls_change_a_cavity)
+{
+    tg_diag d = {0};
+    tg_job *job = job_of(sphere_spec, 2, 2, &d);
+    const double centre[6] = {0, 0, 1, 0, 0, -1}, reach[2] = {0.8, 0.8}, lo[2] = {0, 2.5},
+                 hi[2] = {1.5, 3};
+    double first[2] = {-1, -1};
+    tg_thickening_balls balls = {centre, 2, 2, reach, lo, hi, first};
+    tg_thickening t;
+    CHECK(job && !tg_thickening_compute(tg_job_surface(job), &balls, 0, &t, &d));
+    CHECK(fabs(first[0] - 0.4) <= 2 * t.cell && first[1] == 3);
     tg_job_free(job);
 }
 
@@ -776,6 +793,7 @@ int main(int argc, char **argv)
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
         T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
         T(pieces_are_closed_slabs_with_shared_walls), T(thickened_sphere_fills_at_its_diameter),
+        T(thickening_balls_change_a_cavity),
         T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
     };
     const char *pattern = argc > 1 ? argv[1] : "";
