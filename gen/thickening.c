@@ -24,7 +24,11 @@
  *     corner; b1 = b0 + b2 - chi, since K_t lies in space (b3 = 0).
  * Below about a grid cell the complex samples the surface too coarsely to
  * be trusted, so the topology is read at REF_CELLS cells and the limit is
- * the first threshold above that where it changes. */
+ * the first threshold above that where it changes and does not come back
+ * within AFTER_CELLS (first_change).  The printable unions' balls
+ * (tg_thickening_balls) are one more field on the same grid, the smaller
+ * of the distance to the surface and to each ball, swept alike per level.
+ * Both sweeps are deterministic: the points sort by value, ties by index. */
 #include "diag.h"
 #include "geom.h"
 #include "toricgen.h"
