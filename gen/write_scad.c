@@ -218,7 +218,9 @@ static void put_header(tg_out *o, const scad_parts *p, const char *id, double s,
         tg_out_printf(o, "//   vnf = toric_%s_coarse_vnf(scale, thickness);  // %lu triangles thickened, for vnf_validate\n",
                       id, (unsigned long)p->coarse->shell->nfaces);
     if (p->print)
-        tg_out_printf(o, "//   toric_%s_print(scale, thickness, ball = 0);  // printable: a union of slabs and balls\n", id);
+        tg_out_printf(o, "//   toric_%s_print(scale, thickness, ball = 0);  // printable: a union of slabs and balls\n"
+                         "//   echo(toric_%s_thickening_limit(scale));  // where its cavities or holes close\n",
+                      id, id);
     tg_out_printf(o, "//   echo(toric_%s_max_thickness(scale));\n//\n", id);
     tg_out_str(o, "// scale multiplies the paper's coordinates; thickness is in the scaled units\n"
                   "// (mm).  Faces are clockwise seen from outside.\n");
@@ -632,7 +634,8 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
                    "               toric_@_thickening_limit(scale), \" at scale = \", scale,\n"
                    "               \", where the points within thickness/2 of the surface change topology (\",\n"
                    "               _toric_@_thickening_change, \"): the solid would not be a thickened\",\n"
-                   "               \" copy of it; a thinner wall, or merge = true to make it anyway\"));\n"
+                   "               \" copy of it; a thinner wall, or toric_@_print(..., merge = true) to make it\",\n"
+                   "               \" anyway\"));\n"
                    "    min_ball = toric_@_print_min_ball(scale, thickness);\n"
                    "    assert(is_num(ball) && (ball == 0 || ball >= min_ball),\n"
                    "           str(\"toric_@_print: ball = \", ball, \" must be 0 (the smallest) or at least \",\n"
@@ -645,8 +648,8 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
                    "           str(\"toric_@_print: thickness = \", thickness, \" at scale = \", scale,\n"
                    "               \": the balls at the singular points (radius \", r, \") change the solid's\",\n"
                    "               \" topology from thickness \", scale * l[3], \" on (they fill a cavity or close\",\n"
-                   "               \" a hole of the thickened surface); a thinner wall, or merge = true to make\",\n"
-                   "               \" it anyway\"));\n"
+                   "               \" a hole of the thickened surface); a thinner wall, or\",\n"
+                   "               \" toric_@_print(..., merge = true) to make it anyway\"));\n"
                    "    b = scale * _toric_@_print_points();\n"
                    "    u = (thickness / 2) * _toric_@_print_normals();\n"
                    "    p = concat(b + u, b - u);\n"
