@@ -37,9 +37,10 @@
  * point is not on its rim (the boundary edges of the dense mesh), and the
  * points in a ball; dev_out leaves out the walls (points nearer than
  * 0.45 h to the surface, and those nearest to its rim within 5 % of h),
- * whose distance inside the exact rim is rim_inset (a wall stands on the
- * mesh's boundary edges, chords of the rim), and both leave out the points
- * within BALL + EXCLUDE * h of a singular point.
+ * whose distance from the exact wall (the normal line through the nearest
+ * point of the exact rim, found on the exact surface: wall_gap) is
+ * rim_inset, and both leave out the points within BALL + EXCLUDE * h of a
+ * singular point.
  * SOLIDCHECK_VOXELS=0 leaves out the grid count (voxel_shells,
  * voxel_euler: shells and Euler characteristic of the sampled shape on
  * cells of h/4, or h/SOLIDCHECK_CELLS; where that differs from FILE's, also
@@ -398,6 +399,53 @@ static uint32_t rim_segments(const uint32_t *tri, uint32_t nf, uint32_t **out)
     return n;
 }
 
+/* The distance from p to the exact slab's wall: the normal line through
+ * the exact rim point nearest to p.  That point lies on the rim segment of
+ * the dense mesh nearest to p, between its ends' parameters; it is found
+ * by golden-section search on the exact surface (the dense mesh's own
+ * normals, interpolated, are no reference near a polygon corner, where the
+ * parameters crowd and the normal turns fast).  Rims of sign copies of a
+ * whole surface (vchart != 0) fall back to the dense mesh's segment. */
+static double wall_gap(const tg_surface *s, const tg_mesh *m, const uint32_t *rimt, uint32_t nrim,
+                       vec p, double scale)
+{
+    double best = INFINITY;
+    uint32_t seg = 0;
+    for (uint32_t e = 0; e < nrim; e++) {
+        vec a = vmul((vec){m->pos[3 * rimt[3 * e]], m->pos[3 * rimt[3 * e] + 1], m->pos[3 * rimt[3 * e] + 2]}, scale);
+        vec b = vmul((vec){m->pos[3 * rimt[3 * e + 1]], m->pos[3 * rimt[3 * e + 1] + 1], m->pos[3 * rimt[3 * e + 1] + 2]}, scale);
+        double d = seg_dist(p, a, b);
+        if (d < best) {
+            best = d;
+            seg = e;
+        }
+    }
+    uint32_t ia = rimt[3 * seg], ib = rimt[3 * seg + 1];
+    if (!nrim || m->vchart[ia] || m->vchart[ib])
+        return best;
+    const double *qa = &m->vparam[2 * ia], *qb = &m->vparam[2 * ib];
+    double lo = 0, hi = 1, r[3], n[3];
+    for (int it = 0; it < 40; it++) {
+        double t1 = lo + 0.382 * (hi - lo), t2 = lo + 0.618 * (hi - lo), d[2];
+        for (int k = 0; k < 2; k++) {
+            double t = k ? t2 : t1, q[2] = {qa[0] + t * (qb[0] - qa[0]), qa[1] + t * (qb[1] - qa[1])};
+            tg_surface_point(s, q, r, NULL, NULL);
+            vec x = vsub(p, vmul((vec){r[0], r[1], r[2]}, scale));
+            d[k] = vdot(x, x);
+        }
+        if (d[0] < d[1])
+            hi = t2;
+        else
+            lo = t1;
+    }
+    double t = 0.5 * (lo + hi), q[2] = {qa[0] + t * (qb[0] - qa[0]), qa[1] + t * (qb[1] - qa[1])};
+    if (!tg_surface_point(s, q, r, NULL, NULL) || !tg_surface_normal(s, q, n))
+        return best;
+    vec x = vsub(p, vmul((vec){r[0], r[1], r[2]}, scale)), nn = {n[0], n[1], n[2]};
+    vec off = vsub(x, vmul(nn, vdot(x, nn)));
+    return sqrt(vdot(off, off));
+}
+
 /* Whether the nearest surface point to p, at distance dist, is on the rim,
  * within slack * h (the dense mesh's rim is a chord of the exact one). */
 static int nearest_on_rim(const tgrid *rim, uint32_t nrim, vec p, double dist, double h,
@@ -744,9 +792,9 @@ int main(int argc, char **argv)
             if (near_singular(pts[q], sing, ns, skip))
                 continue;
             if (ball >= 0 && dist < 0.45 * h) {
-                /* on a wall: how far inside the exact rim it stands */
-                double r = tgrid_dist(&rim, pts[q], h, 0);
-                rims[nrimdev++] = sqrt(fmax(0, r * r - dist * dist)) / h;
+                /* on a wall: how far from the exact wall (the normal lines
+                 * of the exact rim) it stands */
+                rims[nrimdev++] = wall_gap(tg_job_surface(job), m, rimt, nrim, pts[q], scale) / h;
             } else if (!(ball >= 0 && nearest_on_rim(&rim, nrim, pts[q], dist, h, 0.05))) {
                 devs[ndev++] = fabs(dist - h / 2) / h;
             }
