@@ -124,7 +124,7 @@ one_thickness() {
     # the module's solid is a thickened copy of the surface: the same shells
     # and Euler characteristic as solidcheck's own count of the points within
     # H/2 of the exact surface; a merged one (refused without merge) is not
-    build/solidcheck --topology "$spec" "$h" $SCALE >"$t" 2>&1
+    build/solidcheck --topology "$spec" "$h" $SCALE "$(key shells "$c")" "$(key euler "$c")" >"$t" 2>&1
     set -- "$(key voxel_shells "$t")" "$(key voxel_euler "$t")"
     if [ -z "$1" ]; then
         pass "print-faithful-$n-$k" "not compared: the exact set's grid count is ambiguous ($(key voxel_ambiguous "$t"))"

@@ -47,11 +47,13 @@
  * on cells 1.5 times finer: voxel_ambiguous with both counts where the two
  * grids disagree).
  *
- *   solidcheck --topology SPEC THICKNESS SCALE
+ *   solidcheck --topology SPEC THICKNESS SCALE [SHELLS EULER]
  *
  * prints only the grid count of the exact set (no STL): voxel_shells and
  * voxel_euler where cells of h/4 and h/6 agree, else voxel_ambiguous;
- * single-cell voids are filled first (fill_specks).  The check of the
+ * single-cell voids are filled first (fill_specks).  Given SHELLS EULER,
+ * the finer grid is counted only when the first does not give them (to
+ * tell a real difference from an ambiguous count).  The check of the
  * generator's thickening limits (tests/thickening.sh, tests/print.sh). */
 #include <math.h>
 #include <stdint.h>
@@ -661,7 +663,8 @@ static void report(const char *key, double *v, size_t n)
 
 /* Shells and Euler characteristic of the points within h/2 of the surface
  * (sv, the dense mesh's nv vertices; surf its triangles), on two grids. */
-static int topology_only(const tgrid *surf, const vec *sv, uint32_t nv, double h)
+static int topology_only(const tgrid *surf, const vec *sv, uint32_t nv, double h,
+                         const long *expect)
 {
     vec lo = sv[0], hi = sv[0];
     for (uint32_t i = 0; i < nv; i++) {
@@ -673,7 +676,9 @@ static int topology_only(const tgrid *surf, const vec *sv, uint32_t nv, double h
     shape a = {surf, NULL, 0, NULL, 0, h, -1};
     long vs, ve, ws, we;
     voxel_topology(&a, lo, hi, 4, 1, &vs, &ve);
-    voxel_topology(&a, lo, hi, 6, 1, &ws, &we);
+    ws = vs, we = ve;   /* with an expectation met, the finer grid is not needed */
+    if (!expect || vs != expect[0] || ve != expect[1])
+        voxel_topology(&a, lo, hi, 6, 1, &ws, &we);
     if (vs == ws && ve == we)
         printf("voxel_shells: %ld\nvoxel_euler: %ld\n", vs, ve);
     else
@@ -690,7 +695,7 @@ int main(int argc, char **argv)
     }
     if (argc < (topo ? 4 : 5)) {
         fprintf(stderr, "usage: solidcheck SPEC THICKNESS SCALE FILE.stl [EXCLUDE [BALL]]\n"
-                        "       solidcheck --topology SPEC THICKNESS SCALE\n");
+                        "       solidcheck --topology SPEC THICKNESS SCALE [SHELLS EULER]\n");
         return 2;
     }
     double h = atof(argv[2]), scale = atof(argv[3]), excl = argc > 5 ? atof(argv[5]) : 2;
@@ -712,8 +717,9 @@ int main(int argc, char **argv)
     }
     tgrid surf, rim;
     tgrid_build(&surf, sv, m->nverts, m->tri, m->nfaces, h / 4);
+    long expect[2] = {argc > 5 ? atol(argv[4]) : 0, argc > 5 ? atol(argv[5]) : 0};
     if (topo)
-        return topology_only(&surf, sv, m->nverts, h);
+        return topology_only(&surf, sv, m->nverts, h, argc > 5 ? expect : NULL);
     uint32_t *rimt = NULL, nrim = ball >= 0 ? rim_segments(m->tri, m->nfaces, &rimt) : 0;
     if (nrim)
         tgrid_build(&rim, sv, m->nverts, rimt, nrim, h / 4);
