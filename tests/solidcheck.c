@@ -406,7 +406,8 @@ static uint32_t rim_segments(const uint32_t *tri, uint32_t nf, uint32_t **out)
  * the dense mesh nearest to p, between its ends' parameters; it is found
  * by golden-section search on the exact surface (the dense mesh's own
  * normals, interpolated, are no reference near a polygon corner, where the
- * parameters crowd and the normal turns fast).  Rims of sign copies of a
+ * parameters crowd and the normal turns fast); across a periodic seam the
+ * far end's parameter is taken a period over.  Rims of sign copies of a
  * whole surface (vchart != 0) fall back to the dense mesh's segment. */
 static double wall_gap(const tg_surface *s, const tg_mesh *m, const uint32_t *rimt, uint32_t nrim,
                        vec p, double scale)
@@ -425,7 +426,20 @@ static double wall_gap(const tg_surface *s, const tg_mesh *m, const uint32_t *ri
     uint32_t ia = rimt[3 * seg], ib = rimt[3 * seg + 1];
     if (!nrim || m->vchart[ia] || m->vchart[ib])
         return best;
-    const double *qa = &m->vparam[2 * ia], *qb = &m->vparam[2 * ib];
+    const double *qa = &m->vparam[2 * ia];
+    double qb[2] = {m->vparam[2 * ib], m->vparam[2 * ib + 1]};
+    for (int k = 0; k < 2; k++) {   /* a segment across a periodic seam */
+        const char *name;
+        double dlo, dhi;
+        int periodic;
+        if (tg_surface_domain(s, k, &name, &dlo, &dhi, &periodic) == 0 && periodic) {
+            double period = dhi - dlo;
+            while (qb[k] - qa[k] > period / 2)
+                qb[k] -= period;
+            while (qa[k] - qb[k] > period / 2)
+                qb[k] += period;
+        }
+    }
     double lo = 0, hi = 1, r[3], n[3];
     for (int it = 0; it < 40; it++) {
         double t1 = lo + 0.382 * (hi - lo), t2 = lo + 0.618 * (hi - lo), d[2];
