@@ -46,6 +46,11 @@ enum { MAX_POINTS_PER_TARGET = 3 };
 /* The finest cell per bounding-box diagonal, and the chord error of the
  * surface mesh the distances are measured to, per cell. */
 #define MAX_CELLS_PER_DIAGONAL 400.0
+
+/* The sizes (bounding-box diagonals) whose squared distances, kept as
+ * floats, stay normal numbers down to a thousandth of a cell. */
+#define MIN_SIZE 1e-13
+#define MAX_SIZE 1e18
 #define MESH_ERROR_PER_CELL 0.05
 
 /* Where the sampled topology is read (in cells of distance), and below
@@ -69,13 +74,13 @@ static size_t point_index(const grid *g, int32_t i, int32_t j, int32_t k)
 
 /* The grid over the box lo..hi grown by two cells: about target points,
  * never more than MAX_POINTS_PER_TARGET times that.  -1 when memory runs
- * out, -2 when the box is a point or too large for doubles. */
+ * out, -2 when its diagonal is outside [MIN_SIZE, MAX_SIZE]. */
 static int grid_init(grid *g, const double lo[3], const double hi[3], size_t target)
 {
     double e[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
     double diag = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (!(diag > 0 && diag < 1e150))
-        return -2;          /* a point, or beyond what the grid can hold */
+    if (!(diag >= MIN_SIZE && diag <= MAX_SIZE))
+        return -2;          /* squared distances would leave float's range */
     double c = fmax(diag / MAX_CELLS_PER_DIAGONAL,
                     cbrt(fmax(e[0], 0) * fmax(e[1], 0) * fmax(e[2], 0) / (double)target));
     for (;; c *= 1.1) {
@@ -108,7 +113,7 @@ static void grid_point(const grid *g, int32_t i, int32_t j, int32_t k, double x[
 }
 
 /* Exact squared distances at the points within a cell of each triangle's
- * box (dist holds squares until finish_distances). */
+ * box (dist holds squares until distance_grid takes their roots). */
 static void seed(grid *g, const tg_mesh *m)
 {
     for (uint32_t f = 0; f < m->nfaces; f++) {
@@ -551,8 +556,8 @@ static int distance_grid(const tg_surface *s, size_t target, grid *g, tg_diag *d
     tg_mesh_free(m);
     int rc = grid_init(g, lo, hi, target);
     if (rc == -2)
-        tg_diag_plain(d, "%s has no extent to thicken (its bounding box is a point or too large)",
-                      tg_surface_name(s));
+        tg_diag_plain(d, "%s: the thickening limit is computed for sizes (bounding-box "
+                         "diagonals) from %g to %g", tg_surface_name(s), MIN_SIZE, MAX_SIZE);
     if (rc)
         return -1;
     tg_mesh_options fine = {.tolerance_abs = MESH_ERROR_PER_CELL * g->cell};
