@@ -208,19 +208,15 @@ static int check_thickening(tg_job *job, const tg_solid_options *so, const tg_wr
         return -1;
     if (so->thickness < t->limit * so->scale)
         return 0;
-    if (t->resolved)
-        tg_diag_plain(d, "thickness %g is not below %.4g, where the points within thickness/2 of "
-                         "%s change topology (%s): the offset solid would not be a thickened copy "
-                         "of the surface; give a smaller thickness, or --merge to build it anyway",
-                      so->thickness, t->limit * so->scale, tg_surface_name(&job->surf), t->change);
-    else
-        tg_diag_plain(d, "thickness %g is not below %.4g, about where the points within "
-                         "thickness/2 of %s change topology (%s; sheets come within a few of the "
-                         "measuring grid's cells of %.2g of each other, so it may be lower): the "
-                         "offset solid would not be a thickened copy of the surface; give a "
-                         "smaller thickness, or --merge to build it anyway",
-                      so->thickness, t->limit * so->scale, tg_surface_name(&job->surf), t->change,
-                      t->cell * so->scale);
+    char why[160] = "";     /* an unresolved limit says how far to trust it */
+    if (!t->resolved)
+        snprintf(why, sizeof why, "; sheets come within a few of the measuring grid's cells of "
+                                  "%.2g of each other, so it may be lower", t->cell * so->scale);
+    tg_diag_plain(d, "thickness %g is not below %.4g, %swhere the points within thickness/2 of "
+                     "%s change topology (%s%s): the offset solid would not be a thickened copy "
+                     "of the surface; give a smaller thickness, or --merge to build it anyway",
+                  so->thickness, t->limit * so->scale, t->resolved ? "" : "about ",
+                  tg_surface_name(&job->surf), t->change, why);
     return -1;
 }
 

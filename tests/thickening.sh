@@ -40,11 +40,11 @@ make -s build/solidcheck >"$TMP/make.log" 2>&1 || { fail thickening-build "$(tai
 key() { sed -n "s/^$1: //p" | head -1; }
 calc() { awk "BEGIN { print $1 }"; }
 
-# exact NAME SPEC WANT_LIMIT WANT_CHANGE LOW [-D ...]: the closed-form case:
-# the limit within two cells above WANT_LIMIT and two cells or the share
-# LOW of it below (early is the safe side)
+# exact NAME SPEC LIMIT CHANGE LOW [-D ...]: the closed-form case:
+# the limit within two cells above LIMIT and two cells or the share LOW of
+# it below (early is the safe side)
 exact() {
-    local n=$1 spec=$2 want=$3 change=$4 low=$5 out lim cell got
+    local n=$1 spec=$2 ref=$3 change=$4 low=$5 out lim cell got
     shift 5
     want "thickening-exact-$n" || return 0
     if ! out=$("$TG" info "$spec" --thickening "$@" 2>&1); then
@@ -54,16 +54,16 @@ exact() {
     lim=$(echo "$out" | key thickening_limit)
     cell=$(echo "$out" | key thickening_cell)
     got=$(echo "$out" | key thickening_change)
-    if [ "$want" = none ]; then
+    if [ "$ref" = none ]; then
         case $lim in none*) pass "thickening-exact-$n" "never changes" ;;
             *) fail "thickening-exact-$n" "limit $lim, want none" ;; esac
         return
     fi
-    if [ "$(calc "($lim - $want) <= 2 * $cell && ($want - $lim) <= 2 * $cell + $low * $want")" = 1 ] &&
+    if [ "$(calc "($lim - $ref) <= 2 * $cell && ($ref - $lim) <= 2 * $cell + $low * $ref")" = 1 ] &&
         [ "$got" = "$change" ]; then
-        pass "thickening-exact-$n" "limit $lim, exact $want, cell $cell, $got"
+        pass "thickening-exact-$n" "limit $lim, exact $ref, cell $cell, $got"
     else
-        fail "thickening-exact-$n" "limit $lim ($got), exact $want ($change), cell $cell"
+        fail "thickening-exact-$n" "limit $lim ($got), exact $ref ($change), cell $cell"
     fi
 }
 exact sphere scenes/sphere.toric 2 "a cavity fills" 0
@@ -79,7 +79,7 @@ exact plane scenes/plane.toric none "" 0
 
 # grid NAME SPEC: solidcheck's counts below and above the generator's limit
 grid() {
-    local n=$1 spec=$2 out lim cell b a shells euler h c k want_s want_e got
+    local n=$1 spec=$2 out lim cell b a h c k want_s want_e got
     want "thickening-grid-$n-below" || want "thickening-grid-$n-above" || return 0
     if ! out=$("$TG" info "$spec" --thickening 2>&1); then
         fail "thickening-grid-$n-below" "$(echo "$out" | tail -2)"
