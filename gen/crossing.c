@@ -85,8 +85,8 @@ static uint64_t cell_key(const double x[3], const double origin[3], double cell)
                 (int64_t)floor((x[2] - origin[2]) / cell));
 }
 
-uint64_t tg_count_crossings(const double *pos, const uint32_t *tri, uint32_t nfaces, double cell,
-                            uint64_t stop)
+uint64_t tg_mark_crossings(const double *pos, const uint32_t *tri, uint32_t nfaces, double cell,
+                           uint64_t stop, uint8_t *mark)
 {
     if (!nfaces)
         return 0;
@@ -149,10 +149,20 @@ uint64_t tg_count_crossings(const double *pos, const uint32_t *tri, uint32_t nfa
                 face_box(pos, g, gl, gh);
                 for (int k = 0; k < 3; k++)
                     low[k] = fmax(fl[k], gl[k]);
-                count += cell_key(low, origin, cell) == b[i].cell;
+                if (cell_key(low, origin, cell) != b[i].cell)
+                    continue;
+                count++;
+                if (mark)
+                    mark[b[p].face] = mark[b[q].face] = 1;
             }
         i = j;
     }
     tg_big_free(b);
     return count;
+}
+
+uint64_t tg_count_crossings(const double *pos, const uint32_t *tri, uint32_t nfaces, double cell,
+                            uint64_t stop)
+{
+    return tg_mark_crossings(pos, tri, nfaces, cell, stop, NULL);
 }

@@ -15,4 +15,9 @@
 uint64_t tg_count_crossings(const double *pos, const uint32_t *tri, uint32_t nfaces, double cell,
                             uint64_t stop);
 
+/* Like tg_count_crossings, and sets mark[f] (nfaces entries, may be NULL)
+ * for both faces of every pair counted. */
+uint64_t tg_mark_crossings(const double *pos, const uint32_t *tri, uint32_t nfaces, double cell,
+                           uint64_t stop, uint8_t *mark);
+
 #endif

@@ -59,12 +59,13 @@ static int make_room(void **arr, uint32_t n, uint32_t *cap, size_t per, size_t e
     return 0;
 }
 
-/* The crossing on the edge from grid point p (value fp, measured from the
- * level) to q (fq, the other sign): the Illinois variant of regula falsi
- * on the exact distance, until it is within 1e-4 of the level's size
- * (at most 10 steps), kept 1/100 of the edge from the ends. */
+/* The crossing x on the edge from grid point p (value fp, measured from
+ * the level) to q (fq, the other sign) and its foot on the surface: the
+ * Illinois variant of regula falsi on the exact distance, until it is
+ * within 1e-4 of the level's size (at most 10 steps), kept 1/100 of the
+ * edge from the ends. */
 static void crossing(const march *m, const double p[3], const double q[3], double fp,
-                     double fq, double x[3])
+                     double fq, double x[3], double foot[3])
 {
     double t0 = 0, t1 = 1, f0 = fp, f1 = fq, t = fp / (fp - fq);
     int side = 0;
@@ -72,7 +73,7 @@ static void crossing(const march *m, const double p[3], const double q[3], doubl
         t = fmin(fmax(t, 0.01), 0.99);
         for (int k = 0; k < 3; k++)
             x[k] = p[k] + t * (q[k] - p[k]);
-        double qq[3], ft = tg_field_nearest(m->f, x, qq, NULL) - m->level;
+        double ft = tg_field_nearest(m->f, x, foot, NULL) - m->level;
         if (fabs(ft) <= 1e-4 * m->level)
             return;
         if ((ft < 0) == (f0 < 0)) {
@@ -93,6 +94,7 @@ static void crossing(const march *m, const double p[3], const double q[3], doubl
     t = fmin(fmax(t, 0.01), 0.99);
     for (int k = 0; k < 3; k++)
         x[k] = p[k] + t * (q[k] - p[k]);
+    tg_field_nearest(m->f, x, foot, NULL);
 }
 
 static void corner_point(const march *m, int c, double x[3])
@@ -115,32 +117,54 @@ static uint32_t edge_vertex(march *m, int a, int b)
     uint32_t v = tg_u64map_put(&m->edges, key, s->nverts);
     if (v != s->nverts)
         return v;
-    if (make_room((void **)&s->pos, s->nverts, &s->capverts, 3, sizeof *s->pos, 4096))
-        return UINT32_MAX;
-    double p[3], q[3];
+    double p[3], q[3], x[3], foot[3];
     corner_point(m, lo, p);
     corner_point(m, hi, q);
     double fp = m->val[lo] - m->level, fq = m->val[hi] - m->level;
-    crossing(m, p, q, fp, fq, &s->pos[3 * (size_t)s->nverts]);
+    crossing(m, p, q, fp, fq, x, foot);
+    return tg_soup_add_vertex(s, x, foot, 0);
+}
+
+uint32_t tg_soup_add_vertex(tg_soup *s, const double x[3], const double q[3], int apex)
+{
+    if (s->nverts == s->capverts) {
+        uint32_t cap = s->capverts, c = cap;
+        if (make_room((void **)&s->pos, s->nverts, &c, 3, sizeof *s->pos, 4096))
+            return UINT32_MAX;
+        c = cap;
+        if (make_room((void **)&s->foot, s->nverts, &c, 3, sizeof *s->foot, 4096))
+            return UINT32_MAX;
+        c = cap;
+        if (make_room((void **)&s->apex, s->nverts, &c, 1, 1, 4096))
+            return UINT32_MAX;
+        s->capverts = c;
+    }
+    memcpy(&s->pos[3 * (size_t)s->nverts], x, 3 * sizeof *x);
+    memcpy(&s->foot[3 * (size_t)s->nverts], q, 3 * sizeof *q);
+    s->apex[s->nverts] = (uint8_t)apex;
     return s->nverts++;
 }
 
-static int add_face(march *m, uint32_t a, uint32_t b, uint32_t c)
+int tg_soup_add_face(tg_soup *s, uint32_t a, uint32_t b, uint32_t c)
 {
-    tg_soup *s = m->out;
     if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX ||
         make_room((void **)&s->tri, s->nfaces, &s->capfaces, 3, sizeof *s->tri, 8192))
         return -1;
-    if (s->nfaces >= TG_MAX_FACES) {
-        tg_diag_plain(m->d, "the sampled solid would have more than %d triangles: the "
-                            "thickness is too small for the surface's size", TG_MAX_FACES);
-        return -2;
-    }
     uint32_t *t = &s->tri[3 * (size_t)s->nfaces++];
     t[0] = a;
     t[1] = b;
     t[2] = c;
     return 0;
+}
+
+static int add_face(march *m, uint32_t a, uint32_t b, uint32_t c)
+{
+    if (m->out->nfaces >= TG_MAX_FACES) {
+        tg_diag_plain(m->d, "the sampled solid would have more than %d triangles: the "
+                            "thickness is too small for the surface's size", TG_MAX_FACES);
+        return -2;
+    }
+    return tg_soup_add_face(m->out, a, b, c);
 }
 
 /* Cuts tetrahedron TETS[k] of the current cube. */
@@ -251,6 +275,8 @@ int tg_march(const tg_field *f, double level, tg_soup *out, tg_diag *d)
 void tg_soup_free(tg_soup *s)
 {
     tg_big_free(s->pos);
+    tg_big_free(s->foot);
+    tg_big_free(s->apex);
     tg_big_free(s->tri);
     memset(s, 0, sizeof *s);
 }

@@ -20,6 +20,8 @@
 
 typedef struct {
     double *pos;            /* 3 per vertex */
+    double *foot;           /* 3 per vertex: its nearest point of the surface */
+    uint8_t *apex;          /* per vertex: 1 on a crease (levelsplit.h) */
     uint32_t nverts, capverts;
     uint32_t *tri;          /* 3 per face */
     uint32_t nfaces, capfaces;
@@ -30,6 +32,13 @@ typedef struct {
  * falsi to 1e-4 of the level), at least 1/100 of the edge from either end.  Returns 0, or -1 with d set when memory runs out or the
  * result would have more than TG_MAX_FACES faces. */
 int tg_march(const tg_field *f, double level, tg_soup *out, tg_diag *d);
+
+/* Appends a vertex at x with foot q; its index, or UINT32_MAX when memory
+ * runs out. */
+uint32_t tg_soup_add_vertex(tg_soup *s, const double x[3], const double q[3], int apex);
+/* Appends face (a, b, c); -1 when memory runs out (or an index is
+ * UINT32_MAX, a failed tg_soup_add_vertex). */
+int tg_soup_add_face(tg_soup *s, uint32_t a, uint32_t b, uint32_t c);
 void tg_soup_free(tg_soup *s);
 
 #endif

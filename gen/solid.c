@@ -1,6 +1,7 @@
 /* solid.c - the offset solid of any surface: a fine mesh of it, its
  * distance field, marching tetrahedra at half the thickness, and
  * simplification (toricgen.h, "offset solids"). */
+#include "levelsplit.h"
 #include "crossing.h"
 #include "decimate.h"
 #include "bigmem.h"
@@ -23,6 +24,11 @@ enum { CELLS_PER_THICKNESS = 5 };
  * of an edge's midpoint from the offset, per accuracy. */
 #define SOURCE_SHARE 0.1
 #define SIMPLIFY_SHARE 0.25
+
+/* Tries of splitting the boundary's edges onto the offset (levelsplit.h)
+ * that leave out the places where the attempt before made faces cross (by
+ * AVOID_CELLS grid cells around them, at most MAX_AVOID places). */
+enum { SPLIT_TRIES = 3, MAX_AVOID = 4096, AVOID_CELLS = 1 };
 
 /* The largest size (bounding-box diagonal) per thickness: the marching
  * triangles grow as (size / thickness)^2, some 300 k at 25 and past
@@ -198,40 +204,120 @@ static int drop_specks(tg_soup *sp, double min_vol)
     return dropped;
 }
 
-/* The boundary at distance h/2 of the field: marched and decimated; the
- * undecimated one when decimation changed the shells or the Euler
- * characteristic or made faces cross. */
+/* Where faces of m cross, as their centroids appended to *at (*n of them,
+ * room for MAX_AVOID): 0, or -1 when there are more or memory runs out. */
+static int crossing_places(const tg_mesh *m, double cell, double **at, uint32_t *n)
+{
+    double *p = malloc(3 * ((size_t)m->nverts + 1) * sizeof *p);
+    uint8_t *mark = calloc((size_t)m->nfaces + 1, 1);
+    int rc = p && mark ? 0 : -1;
+    for (size_t i = 0; !rc && i < 3 * (size_t)m->nverts; i++)
+        p[i] = (float)m->pos[i];
+    if (!rc && tg_mark_crossings(p, m->tri, m->nfaces, cell, 0, mark) == UINT64_MAX)
+        rc = -1;
+    if (!rc && !*at && !(*at = malloc(3 * MAX_AVOID * sizeof **at)))
+        rc = -1;
+    for (uint32_t f = 0; !rc && f < m->nfaces; f++) {
+        if (!mark[f])
+            continue;
+        if (*n == MAX_AVOID) {
+            rc = -1;
+            break;
+        }
+        const uint32_t *t = &m->tri[3 * (size_t)f];
+        for (int k = 0; k < 3; k++)
+            (*at)[3 * (size_t)*n + k] = (p[3 * (size_t)t[0] + k] + p[3 * (size_t)t[1] + k] +
+                                         p[3 * (size_t)t[2] + k]) / 3;
+        (*n)++;
+    }
+    free(p);
+    free(mark);
+    return rc;
+}
+
+/* The boundary that soup (the level set at h/2) gives: decimated within
+ * err when that keeps its shells and Euler characteristic and makes no
+ * faces cross (a collapse can bring a face through a nearby sheet, a thin
+ * wall where a cavity nearly closes), else undecimated when no faces of
+ * it cross (or trusted: marching makes none).  NULL when neither, with
+ * the places where faces cross added to *avoid (-1 in *crossed when they
+ * are too many), or (d set, *crossed 0) when memory runs out. */
+static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_solid_stats *st,
+                         double **avoid, uint32_t *navoid, int *crossed, tg_diag *d)
+{
+    double g = h / CELLS_PER_THICKNESS;
+    tg_solid_stats raw = {0};
+    tg_mesh *whole = drop_specks(soup, g * g * g) < 0 ? NULL
+                     : soup_mesh(soup, soup->tri, soup->nfaces);
+    *crossed = 0;
+    if (!whole) {
+        tg_diag_plain(d, "out of memory");
+        return NULL;
+    }
+    if (!check_solid(whole, &raw)) {
+        /* marching tetrahedra make a closed manifold by construction */
+        *crossed = trusted ? 0 : -1;
+        if (trusted)
+            tg_diag_plain(d, "internal error: the sampled boundary is not a closed oriented "
+                             "manifold");
+        tg_mesh_free(whole);
+        return NULL;
+    }
+    raw.triangles_sampled = soup->nfaces;
+    *st = raw;
+    tg_mesh *out = decimated(soup, err);
+    if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler &&
+        crossings_as_written(out, h) == 0) {
+        tg_mesh_free(whole);
+        return out;
+    }
+    tg_mesh_free(out);
+    *st = raw;
+    if (trusted || crossings_as_written(whole, h) == 0)
+        return whole;
+    *crossed = crossing_places(whole, h, avoid, navoid) ? -1 : 1;
+    tg_mesh_free(whole);
+    return NULL;
+}
+
+/* The boundary at distance h/2 of the field: marched, its edges split
+ * onto the level (levelsplit.h), and finished.  Where the splits made
+ * faces cross, they are made again without the ones near those places,
+ * up to SPLIT_TRIES times; then none are. */
 static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats *st,
                          tg_diag *d)
 {
     tg_soup soup;
-    tg_solid_stats raw = {0};
     if (tg_march(f, h / 2, &soup, d))
         return NULL;
-    double g = h / CELLS_PER_THICKNESS;
-    tg_mesh *out = NULL, *whole = drop_specks(&soup, g * g * g) < 0 ? NULL
-                                  : soup_mesh(&soup, soup.tri, soup.nfaces);
-    if (!whole || !check_solid(whole, &raw)) {
-        /* marching tetrahedra make a closed manifold by construction */
-        tg_diag_plain(d, whole ? "internal error: the sampled boundary is not a closed "
-                                 "oriented manifold" : "out of memory");
-        goto done;
+    size_t bytes = 3 * (size_t)soup.nfaces * sizeof *soup.tri;
+    uint32_t *plain = malloc(bytes + 1), nf = soup.nfaces, nv = soup.nverts, navoid = 0;
+    double *avoid = NULL, g = h / CELLS_PER_THICKNESS;
+    tg_mesh *out = NULL;
+    if (plain)
+        memcpy(plain, soup.tri, bytes);
+    for (int attempt = 0, crossed = 1; plain && crossed && attempt <= SPLIT_TRIES; attempt++) {
+        if (attempt) {
+            memcpy(soup.tri, plain, bytes);     /* the split faces outnumber these */
+            soup.nfaces = nf;
+            soup.nverts = nv;
+        }
+        tg_level_avoid av = {avoid, navoid, AVOID_CELLS * g};
+        long split = attempt == SPLIT_TRIES || crossed < 0 ? 0
+                     : tg_level_split(&soup, f, h / 2, &av);
+        if (split < 0)
+            break;
+        out = finished(&soup, h, SIMPLIFY_SHARE * acc * h, split == 0, st, &avoid, &navoid,
+                       &crossed, d);
+        if (out)
+            st->level_splits = (uint32_t)split;
+        if (crossed < 0)
+            attempt = SPLIT_TRIES - 1;  /* the last attempt: no splits */
     }
-    raw.triangles_sampled = soup.nfaces;
-    *st = raw;
-    out = decimated(&soup, SIMPLIFY_SHARE * acc * h);
-    /* a collapse can bring a face through a nearby sheet (a thin wall where
-     * a cavity nearly closes): then the marching result, embedded by
-     * construction, is kept */
-    if (!out || !check_solid(out, st) || st->shells != raw.shells || st->euler != raw.euler ||
-        crossings_as_written(out, h) != 0) {
-        tg_mesh_free(out);
-        out = whole;
-        whole = NULL;
-        *st = raw;
-    }
-done:
-    tg_mesh_free(whole);
+    if (!plain || (!out && !d->set))
+        tg_diag_plain(d, "out of memory");
+    free(plain);
+    free(avoid);
     tg_soup_free(&soup);
     return out;
 }

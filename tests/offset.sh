@@ -25,10 +25,8 @@
 #   offset-dev-NAME-K     the boundary against the exact offset (points at
 #                         H/2), both ways, farther than 2 H from singular
 #                         points: the 99th percentile within 2 % of H, the
-#                         largest within 12 % (measured up to 10 %, on the
-#                         concave creases where two sheets' offsets meet and
-#                         on rims near singular corners: README.md, "Offset
-#                         solids"; the issue's goal of 2 % is not met there)
+#                         largest within 2 % too, except for the cases of
+#                         max_dev below (3 % and 12 %)
 #   offset-cgal-NAME      at 7 %: OpenSCAD 2021.01 imports it into a
 #                         difference() with a cube (CGAL), no warning, and
 #                         admesh accepts the result
@@ -80,9 +78,24 @@ closed_form() {
     esac
 }
 
+# The largest deviation of the boundary from the exact offset (both ways),
+# per H: 2 %, except where edge splits onto the offset (gen/levelsplit.h)
+# leave some faces as marched: a cone point of the offset on the cubic of
+# revolution's axis, the neck of the torus's hole at 7 % (its radius there
+# is about one grid cell), and the 1-horn cyclide at 4 % and the 1-horn
+# part, where the offset of the concave side nearly folds (README,
+# "Offset solids")
+max_dev() {
+    case $1-$2 in
+    horn1_cyclide-4|horn1_part-*) echo 0.12 ;;
+    cubic_revolution-*|torus-7) echo 0.03 ;;
+    *) echo 0.02 ;;
+    esac
+}
+
 # one_surface SPEC: all checks of it, output to $TMP/NAME.out
 one_surface() {
-    local spec=$1.toric n diag k h stl c want v mc force vox note
+    local spec=$1.toric n diag k h stl c want v mc force vox note lim
     n=$(basename "$1")
     diag=$($TG info "$spec" | awk -v s=$SCALE '$1 == "bbox:" { print sqrt(($5-$2)^2 + ($6-$3)^2 + ($7-$4)^2) * s }')
     for k in 4 7; do
@@ -118,11 +131,12 @@ one_surface() {
         else
             fail "offset-volume-$n-$k" "$v, Monte Carlo $mc +- $(key volume_mc_sigma "$c")${want:+, closed form $want (1 %)}"
         fi
+        lim=$(max_dev "$n" $k)
         if awk -v a="$(key dev_out_p99 "$c")" -v b="$(key dev_in_p99 "$c")" -v x="$(key dev_out "$c")" \
-               -v y="$(key dev_in "$c")" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= 0.12 && y <= 0.12) }'; then
+               -v y="$(key dev_in "$c")" -v l="$lim" 'BEGIN { exit !(a <= 0.02 && b <= 0.02 && x <= l && y <= l) }'; then
             pass "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c"), max $(key dev_out "$c") / $(key dev_in "$c") of H"
         else
-            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") (12 %) of H"
+            fail "offset-dev-$n-$k" "p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c") (2 %), max $(key dev_out "$c") / $(key dev_in "$c") ($lim) of H, at $(key dev_out_at "$c")"
         fi
     done
 }

@@ -27,8 +27,10 @@
  *                                (p +- h/2 n at the dense mesh's vertices,
  *                                where no other sheet is nearer) of their
  *                                distance to FILE's facets / h
- * each also as KEY_p99, the 99th percentile; both leave out points within EXCLUDE * h (default 2) of a
- * singular point of the surface (a vertex the mesh flags singular).
+ * each also as KEY_p99, the 99th percentile, and KEY_at, where the
+ * largest is; both leave out points within EXCLUDE * h (default 2) of a
+ * singular point of the surface (a vertex the mesh flags singular), and
+ * look at about 12000 faces and vertices (all with SOLIDCHECK_ALL=1).
  *
  * With BALL (solidcheck SPEC THICKNESS SCALE FILE.stl EXCLUDE BALL), FILE
  * is taken for a slab with flat walls on the rims and balls of radius BALL
@@ -801,8 +803,10 @@ int main(int argc, char **argv)
     /* the boundary against the exact offset */
     double *devs = malloc(4 * (size_t)(s.nf + 2 * m->nverts + 8) * sizeof *devs);
     size_t ndev = 0, nrimdev = 0;
+    double worst = 0;
+    vec worst_at = {0, 0, 0};
     double *rims = malloc(4 * (size_t)(s.nf + 8) * sizeof *rims);
-    uint32_t step = s.nf / 12000 + 1;
+    uint32_t step = getenv("SOLIDCHECK_ALL") ? 1 : s.nf / 12000 + 1;
     for (uint32_t f = 0; f < s.nf; f += step) {
         vec a = s.v[s.t[3 * f]], b = s.v[s.t[3 * f + 1]], c = s.v[s.t[3 * f + 2]];
         vec pts[4] = {a, vmul(vadd(a, b), 0.5), vmul(vadd(a, c), 0.5),
@@ -816,11 +820,16 @@ int main(int argc, char **argv)
                  * of the exact rim) it stands */
                 rims[nrimdev++] = wall_gap(tg_job_surface(job), m, rimt, nrim, pts[q], scale) / h;
             } else if (!(ball >= 0 && nearest_on_rim(&rim, nrim, pts[q], dist, h, 0.05))) {
-                devs[ndev++] = fabs(dist - h / 2) / h;
+                devs[ndev] = fabs(dist - h / 2) / h;
+                if (ndev == 0 || devs[ndev] > worst)
+                    worst = devs[ndev], worst_at = pts[q];
+                ndev++;
             }
         }
     }
     report("dev_out", devs, ndev);
+    if (ndev)
+        printf("dev_out_at: %g %g %g\n", worst_at.x, worst_at.y, worst_at.z);
     if (ball >= 0)
         report("rim_inset", rims, nrimdev);
 
@@ -828,7 +837,7 @@ int main(int argc, char **argv)
     tgrid_build(&bnd, s.v, s.nv, s.t, s.nf, h / 4);
     printf("self_intersections: %ld\n", self_intersections(&s, &bnd));
     ndev = 0;
-    step = m->nverts / 12000 + 1;
+    step = getenv("SOLIDCHECK_ALL") ? 1 : m->nverts / 12000 + 1;
     for (uint32_t i = 0; i < m->nverts; i += step) {
         vec n = {m->vnormal[3 * i], m->vnormal[3 * i + 1], m->vnormal[3 * i + 2]};
         if (vdot(n, n) < 0.5 || near_singular(sv[i], sing, ns, skip))
@@ -837,10 +846,15 @@ int main(int argc, char **argv)
             vec p = vadd(sv[i], vmul(n, side * h / 2));
             if (tgrid_dist(&surf, p, h / 2, 0) < h / 2 * (1 - 1e-3))
                 continue;   /* inside another sheet's reach */
-            devs[ndev++] = tgrid_dist(&bnd, p, h, 0) / h;
+            devs[ndev] = tgrid_dist(&bnd, p, h, 0) / h;
+            if (ndev == 0 || devs[ndev] > worst)
+                worst = devs[ndev], worst_at = p;
+            ndev++;
         }
     }
     report("dev_in", devs, ndev);
+    if (ndev)
+        printf("dev_in_at: %g %g %g\n", worst_at.x, worst_at.y, worst_at.z);
     tg_job_free(job);
     return 0;
 }

@@ -13,10 +13,14 @@
 #include <string.h>
 #include <time.h>
 
+#include "crossing.h"
 #include "decimate.h"
+#include "distfield.h"
 #include "expr.h"
 #include "lattice.h"
+#include "levelsplit.h"
 #include "lex.h"
+#include "marching.h"
 #include "out.h"
 #include "pieces.h"
 #include "spec.h"
@@ -514,6 +518,10 @@ TEST(empty_input_every_entry_point)
     memset(&d, 0, sizeof d);
     CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "too small"));
     CHECK(tg_decimate(NULL, 0, NULL, 0, 1) == 0);
+    tg_soup none = {0};
+    tg_field nofield = {0};
+    CHECK(tg_level_split(&none, &nofield, 1, NULL) == 0 && none.nfaces == 0);
+    CHECK(tg_mark_crossings(NULL, NULL, 0, 1, 0, NULL) == 0);
     size_t before = b.len;
     CHECK(!tg_write_stl_offset(&o, s, &empty, 1, &d) && b.len == before + 84);
     wo.thickness = 1;
@@ -534,6 +542,107 @@ TEST(empty_input_every_entry_point)
     tg_thickening tk;
     memset(&d, 0, sizeof d);
     CHECK(tg_thickening_compute(NULL, NULL, 0, &tk, &d) == -1 && d.set);
+}
+
+/* The crossing squares' frame: their second plane is turned by
+ * CROSS_ANGLE from the first about the y axis, and both are rotated by
+ * the turn in tilt() so that no plane or crease lies along the grid. */
+#define CROSS_ANGLE 1.0
+
+static void tilt(const double p[3], double q[3], int back)
+{
+    const double a = back ? -0.4 : 0.4, b = back ? -0.3 : 0.3;
+    double r[3];
+    if (back) {     /* undo about x, then about z */
+        r[0] = p[0], r[1] = cos(b) * p[1] - sin(b) * p[2], r[2] = sin(b) * p[1] + cos(b) * p[2];
+        q[0] = cos(a) * r[0] - sin(a) * r[1], q[1] = sin(a) * r[0] + cos(a) * r[1], q[2] = r[2];
+    } else {        /* about z, then about x */
+        r[0] = cos(a) * p[0] - sin(a) * p[1], r[1] = sin(a) * p[0] + cos(a) * p[1], r[2] = p[2];
+        q[0] = r[0], q[1] = cos(b) * r[1] - sin(b) * r[2], q[2] = sin(b) * r[1] + cos(b) * r[2];
+    }
+}
+
+/* Two squares crossing along the y axis, n x n quads each, tilted: the
+ * plane z = 0 and the plane turned from it by CROSS_ANGLE, |y| <= 1 and
+ * the other coordinate in [-1, 1]. */
+static tg_mesh *crossing_squares(uint32_t n)
+{
+    uint32_t side = (n + 1) * (n + 1);
+    tg_mesh *m = tg_mesh_new(2 * side, 0, 4 * n * n);
+    if (!m)
+        return NULL;
+    for (uint32_t sq = 0; sq < 2; sq++)
+        for (uint32_t j = 0; j <= n; j++)
+            for (uint32_t i = 0; i <= n; i++) {
+                double u = 2.0 * i / n - 1, y = 2.0 * j / n - 1, a = sq ? CROSS_ANGLE : 0;
+                double p[3] = {u * cos(a), y, u * sin(a)};
+                tilt(p, &m->pos[3 * (size_t)(sq * side + j * (n + 1) + i)], 0);
+            }
+    uint32_t *t = m->tri;
+    for (uint32_t sq = 0; sq < 2; sq++)
+        for (uint32_t j = 0; j < n; j++)
+            for (uint32_t i = 0; i < n; i++) {
+                uint32_t a = sq * side + j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+                uint32_t q[6] = {a, b, d, a, d, c};
+                memcpy(t, q, sizeof q);
+                t += 6;
+            }
+    return m;
+}
+
+/* The distance of p (tilted back) to the two planes, and its coordinates
+ * in the first plane's frame. */
+static double crossing_distance(const double p[3], double q[3])
+{
+    tilt(p, q, 1);
+    return fmin(fabs(q[2]), fabs(cos(CROSS_ANGLE) * q[2] - sin(CROSS_ANGLE) * q[0]));
+}
+
+/* The largest |distance - level| / level over the centroids and edge
+ * midpoints of the faces of s away from the squares' ends (|y| < 0.5,
+ * within 0.6 of the y axis), by the closed form. */
+static double worst_off_level(const tg_soup *s, double level)
+{
+    double worst = 0;
+    for (uint32_t f = 0; f < s->nfaces; f++) {
+        const uint32_t *t = &s->tri[3 * (size_t)f];
+        for (int k = 0; k < 4; k++) {
+            const double *a = &s->pos[3 * (size_t)t[k % 3]], *b = &s->pos[3 * (size_t)t[(k + 1) % 3]],
+                         *c = &s->pos[3 * (size_t)t[(k + 2) % 3]];
+            double p[3], q[3];
+            for (int i = 0; i < 3; i++)
+                p[i] = k == 3 ? (a[i] + b[i] + c[i]) / 3 : (a[i] + b[i]) / 2;
+            double dist = crossing_distance(p, q);
+            if (fabs(q[1]) < 0.5 && hypot(q[0], q[2]) < 0.6)
+                worst = fmax(worst, fabs(dist - level) / level);
+        }
+    }
+    return worst;
+}
+
+/* Marching bridges the concave creases of two crossing slabs (the valleys
+ * between them, where the distances to both planes are the level): with
+ * cells of 0.4 of the level, a face's middle stands up to 14 % of the
+ * level off it, by the closed form of the distance.  Split onto the
+ * creases, within 5 % (a few slivers next to a crease stay as marched). */
+TEST(crease_split_follows_two_crossing_planes)
+{
+    tg_diag d = {0};
+    tg_mesh *m = crossing_squares(8);
+    tg_adjacency *a = m ? tg_adjacency_build(m) : NULL;
+    tg_field f = {0};
+    tg_soup s;
+    const double level = 0.25, cell = 0.1;
+    CHECK(a && !tg_field_build(&f, m->pos, m->tri, m->nfaces, a, cell, level + 2 * cell, &d));
+    CHECK(!tg_march(&f, level, &s, &d));
+    double before = worst_off_level(&s, level);
+    long split = tg_level_split(&s, &f, level, NULL);
+    double after = worst_off_level(&s, level);
+    CHECK(before > 0.1 && split > 0 && after <= 0.05 && after < before / 2);
+    tg_soup_free(&s);
+    tg_field_free(&f);
+    tg_adjacency_free(a);
+    tg_mesh_free(m);
 }
 
 /* The unit sphere thickened is a shell (one part, one cavity) until the
@@ -793,7 +902,7 @@ int main(int argc, char **argv)
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
         T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
         T(pieces_are_closed_slabs_with_shared_walls), T(thickened_sphere_fills_at_its_diameter),
-        T(thickening_balls_change_a_cavity),
+        T(thickening_balls_change_a_cavity), T(crease_split_follows_two_crossing_planes),
         T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
     };
     const char *pattern = argc > 1 ? argv[1] : "";
