@@ -50,6 +50,10 @@ typedef struct {
     uint8_t *seed;          /* per vertex: a cut grows from here (singular) */
     uint32_t *vlocal, *alocal;   /* global -> local index, UINT32_MAX: unused */
     uint32_t *verts;        /* local -> global vertex of the current piece */
+    uint32_t nrims;
+    uint32_t *rim;          /* 2 per rim edge (pieces.h), by (lo, hi) */
+    uint32_t *rim_first, nrimpts;   /* the rim walls' points (pieces.h) */
+    double *rim_base, *rim_lift;
 } ctx;
 
 static void level_free(tg_piece_level *l)
@@ -65,6 +69,10 @@ void tg_pieces_free(tg_pieces *pc)
     for (int i = 0; i < pc->nlevels; i++)
         level_free(&pc->level[i]);
     free(pc->centre);
+    free(pc->rim);
+    free(pc->rim_first);
+    free(pc->rim_base);
+    free(pc->rim_lift);
     memset(pc, 0, sizeof *pc);
 }
 
@@ -132,6 +140,127 @@ static uint32_t nearest_ball(const ctx *c, const double *p, double *dist)
             *dist = r, best = b;
     }
     return best;
+}
+
+/* ---- open rims -------------------------------------------------------------- */
+
+/* Above this twist |n_a - n_b| of a rim edge's normals, its wall is a
+ * diamond (pieces.h): a fan of four would stand more than 1 % of h off. */
+static const double DIAMOND_TWIST = 0.15;
+
+/* The wall points (s, t) of a diamond (pieces.h): the centre (a fan's
+ * one point), below, near the lower vertex, near the higher, above. */
+static const double DIAMOND[5][2] = {{0.5, 0}, {0.5, -0.5}, {0.25, 0}, {0.75, 0}, {0.5, 0.5}};
+
+/* The vertex normal at end j (0: lower, 1: higher) of rim edge k. */
+static const double *rim_normal(const ctx *c, uint32_t k, int j)
+{
+    return &c->m->vnormal[3 * (size_t)c->rim[2 * (size_t)k + (size_t)j]];
+}
+
+/* -1 when rim edge k's higher vertex's normal is turned against its lower
+ * one's, 1 otherwise. */
+static double rim_turn(const ctx *c, uint32_t k)
+{
+    return dot3(rim_normal(c, k, 0), rim_normal(c, k, 1)) < 0 ? -1 : 1;
+}
+
+/* The number of wall points of rim edge k: a diamond's 5 where its
+ * normals twist much, else a fan's 1 (also at a singular end, whose faces
+ * no piece holds). */
+static uint32_t rim_count(const ctx *c, uint32_t k)
+{
+    const double *a = rim_normal(c, k, 0), *b = rim_normal(c, k, 1);
+    if (is_singular(c->m, c->rim[2 * (size_t)k]) || is_singular(c->m, c->rim[2 * (size_t)k + 1]))
+        return 1;
+    double turn = rim_turn(c, k), d[3];
+    for (int i = 0; i < 3; i++)
+        d[i] = a[i] - turn * b[i];
+    return norm3(d) > DIAMOND_TWIST ? 5 : 1;
+}
+
+/* Rim edge k's wall points into rim_base and rim_lift from
+ * rim_first[k] on, at (s, t + 1/TG_PIECES_LIFT) of its bilinear patch. */
+static void rim_points(ctx *c, uint32_t k)
+{
+    const tg_mesh *m = c->m;
+    size_t a = 3 * (size_t)c->rim[2 * (size_t)k], b = 3 * (size_t)c->rim[2 * (size_t)k + 1];
+    uint32_t first = c->rim_first[k], n = c->rim_first[k + 1] - first;
+    double turn = rim_turn(c, k);
+    for (uint32_t j = 0; j < n; j++) {
+        double s = DIAMOND[j][0], t = DIAMOND[j][1] + 1.0 / TG_PIECES_LIFT;
+        for (int i = 0; i < 3; i++) {
+            c->rim_base[3 * (size_t)(first + j) + i] = (1 - s) * m->pos[a + i] + s * m->pos[b + i];
+            c->rim_lift[3 * (size_t)(first + j) + i] =
+                t * ((1 - s) * m->vnormal[a + i] + s * turn * m->vnormal[b + i]);
+        }
+    }
+}
+
+/* The edges of one face of the whole mesh, by (lo, hi) as the adjacency
+ * sorts them, into c->rim.  -1 when memory runs out. */
+static int rim_edges(ctx *c)
+{
+    tg_adjacency *a = tg_adjacency_build(c->m);
+    uint32_t n = 0;
+    for (uint32_t e = 0; a && e < a->nedges; e++)
+        n += tg_edge_faces(a, e) == 1;
+    c->rim = malloc(2 * ((size_t)n + 1) * sizeof *c->rim);
+    if (!a || !c->rim) {
+        tg_adjacency_free(a);
+        return -1;
+    }
+    for (uint32_t e = 0; e < a->nedges; e++)
+        if (tg_edge_faces(a, e) == 1) {
+            const tg_edge_use *u = &a->use[a->first[e]];
+            c->rim[2 * (size_t)c->nrims] = u->lo;
+            c->rim[2 * (size_t)c->nrims++ + 1] = u->hi;
+        }
+    tg_adjacency_free(a);
+    return 0;
+}
+
+/* The open rims and their walls' points (pieces.h).  -1 when memory runs
+ * out or the points would not fit 32-bit numbers. */
+static int find_rims(ctx *c)
+{
+    if (rim_edges(c) != 0)
+        return -1;
+    c->rim_first = malloc(((size_t)c->nrims + 1) * sizeof *c->rim_first);
+    if (!c->rim_first)
+        return -1;
+    uint64_t n = 0;
+    for (uint32_t k = 0; k < c->nrims; k++) {
+        c->rim_first[k] = (uint32_t)n;
+        n += rim_count(c, k);
+        if (n > UINT32_MAX - 2 * (uint64_t)c->m->nverts)
+            return -1;
+    }
+    c->rim_first[c->nrims] = c->nrimpts = (uint32_t)n;
+    c->rim_base = malloc(3 * ((size_t)n + 1) * sizeof *c->rim_base);
+    c->rim_lift = malloc(3 * ((size_t)n + 1) * sizeof *c->rim_lift);
+    if (!c->rim_base || !c->rim_lift)
+        return -1;
+    for (uint32_t k = 0; k < c->nrims; k++)
+        rim_points(c, k);
+    return 0;
+}
+
+static int cmp_edge(const void *pa, const void *pb)
+{
+    const uint32_t *a = pa, *b = pb;
+    if (a[0] != b[0])
+        return a[0] < b[0] ? -1 : 1;
+    return a[1] < b[1] ? -1 : a[1] > b[1];
+}
+
+/* The rim edge number of the edge between vertices a and b, UINT32_MAX
+ * when it is no open rim of the whole mesh (a cut between pieces). */
+static uint32_t rim_index(const ctx *c, uint32_t a, uint32_t b)
+{
+    uint32_t key[2] = {a < b ? a : b, a < b ? b : a};
+    const uint32_t *r = bsearch(key, c->rim, c->nrims, 2 * sizeof *c->rim, cmp_edge);
+    return r ? (uint32_t)((r - c->rim) / 2) : UINT32_MAX;
 }
 
 /* ---- what each face allows ------------------------------------------------ */
@@ -341,17 +470,21 @@ static tg_mesh *sub_mesh(ctx *c, const uint32_t *f, uint32_t nf)
 
 /* ---- a piece's slab: valid, and in whole-mesh points --------------------- */
 
-/* Whether the slab of sh at thickness h has crossing faces. */
-static int slab_crosses(const tg_shell *sh, const tg_mesh *s, double h, double cell)
+/* A piece's slab as written, in shell points (below 2 nverts) and rim
+ * wall points (2 nverts + j): the shell's sheets, each wall quad on an
+ * open rim as a fan or a diamond around its points, the other walls as
+ * two triangles. */
+typedef struct {
+    uint32_t nfaces, npts, ndiamonds;
+    uint32_t *tri;          /* 3 per face */
+    uint32_t *pt;           /* per rim wall point: its number in pieces.h */
+} slab;
+
+static void slab_free(slab *sl)
 {
-    double *p = malloc(3 * (size_t)(2 * sh->nverts) * sizeof *p);
-    if (!p)
-        return 1;
-    for (uint32_t i = 0; i < 2 * sh->nverts; i++)
-        tg_shell_point(sh, s, i, 1, h, &p[3 * (size_t)i]);
-    uint64_t n = tg_count_crossings(p, sh->tri, sh->nfaces, cell, 1);
-    free(p);
-    return n != 0;
+    free(sl->tri);
+    free(sl->pt);
+    *sl = (slab){0};
 }
 
 /* Whole-mesh point of shell point i: v or nverts + v by the side of the
@@ -363,29 +496,164 @@ static uint32_t global_point(const ctx *c, const tg_shell *sh, uint32_t i)
     return up ? v : c->m->nverts + v;
 }
 
-/* The shell's faces in whole-mesh points, each wall quad (a+, a-, b-, b+)
- * split along the diagonal through the + point of its lower-numbered
- * vertex, so that a neighbouring piece makes the same two triangles. */
-static void map_faces(const ctx *c, const tg_shell *sh, uint32_t *out)
+/* The wall quad q = (a+, a-, b-, b+) as two triangles along the diagonal
+ * through the + point of its lower-numbered vertex in the whole mesh, so
+ * that a neighbouring piece makes the same two; the end of o's faces. */
+static uint32_t *split_wall(const ctx *c, const tg_shell *sh, const uint32_t q[4], uint32_t *o)
 {
-    uint32_t n = c->m->nverts;
-    for (size_t i = 0; i < 3 * (size_t)sh->nsheet; i++)
-        out[i] = global_point(c, sh, sh->tri[i]);
+    uint32_t n = c->m->nverts, ap = global_point(c, sh, q[0]), bp = global_point(c, sh, q[3]);
+    int first = ap % n < bp % n ? ap < n : bp >= n;   /* diagonal a+ b- */
+    if (first) {
+        o[0] = q[0], o[1] = q[1], o[2] = q[2];
+        o[3] = q[0], o[4] = q[2], o[5] = q[3];
+    } else {
+        o[0] = q[0], o[1] = q[1], o[2] = q[3];
+        o[3] = q[1], o[4] = q[2], o[5] = q[3];
+    }
+    return o + 6;
+}
+
+/* The wall quad q as four triangles around its centre m, each on one of
+ * its sides and turning as the quad does; the end of o's faces. */
+static uint32_t *fan_wall(const uint32_t q[4], uint32_t m, uint32_t *o)
+{
+    for (int k = 0; k < 4; k++)
+        o[3 * k] = q[k], o[3 * k + 1] = q[(k + 1) % 4], o[3 * k + 2] = m;
+    return o + 12;
+}
+
+/* The wall quad q as twelve triangles around the diamond d and its
+ * centre m: d[k] inside the quad's side q[k] -> q[k+1] (beside a+ a-,
+ * below, beside b- b+, above); a triangle on each side, one at each
+ * corner, four around m, all turning as the quad does; the end of o's
+ * faces. */
+static uint32_t *diamond_wall(const uint32_t q[4], const uint32_t d[4], uint32_t m, uint32_t *o)
+{
+    for (int k = 0; k < 4; k++) {
+        uint32_t *t = &o[9 * k], next = q[(k + 1) % 4];
+        t[0] = q[k], t[1] = next, t[2] = d[k];                  /* on the side */
+        t[3] = next, t[4] = d[(k + 1) % 4], t[5] = d[k];        /* at its end */
+        t[6] = d[k], t[7] = d[(k + 1) % 4], t[8] = m;           /* inside */
+    }
+    return o + 36;
+}
+
+/* Rim edge r's wall quad q in shell sh as a diamond of its points from
+ * shell point base on (DIAMOND's order); the end of o's faces.  The
+ * quad's a may be either end of the edge, its + side either side. */
+static uint32_t *rim_diamond(const ctx *c, const tg_shell *sh, const uint32_t q[4], uint32_t r,
+                             uint32_t base, uint32_t *o)
+{
+    int a_lo = c->verts[q[0] % sh->nverts] == c->rim[2 * (size_t)r];
+    int plus = global_point(c, sh, q[0]) < c->m->nverts;    /* a+ on vnormal's side */
+    int up = plus == (a_lo || rim_turn(c, r) > 0);          /* a+ on the points' t > 0 */
+    uint32_t below = base + (up ? 1 : 4), above = base + (up ? 4 : 1);
+    uint32_t near_a = base + (a_lo ? 2 : 3), near_b = base + (a_lo ? 3 : 2);
+    const uint32_t d[4] = {near_a, below, near_b, above};
+    return diamond_wall(q, d, base, o);
+}
+
+/* The slab of shell sh into *sl: walls on the whole mesh's open rims
+ * around their points (where the normals twist along a rim edge, a
+ * diagonal would stand off the exact wall), as diamonds where their edges
+ * have them and diamonds is set, else as fans; the cut walls, written,
+ * split as their neighbours split them, else (for the crossing check) as
+ * the shell splits them, which is what the check takes there: the
+ * written diagonal would change which pieces pass.  -1 when memory runs
+ * out. */
+static int build_slab(const ctx *c, const tg_shell *sh, int written, int diamonds, slab *sl)
+{
+    size_t nw = (sh->nfaces - sh->nsheet) / 2;
+    sl->nfaces = sh->nsheet, sl->npts = sl->ndiamonds = 0;
+    sl->tri = malloc(3 * ((size_t)sh->nsheet + 12 * nw) * sizeof *sl->tri);
+    sl->pt = malloc((5 * nw + 1) * sizeof *sl->pt);
+    if (!sl->tri || !sl->pt)
+        return -1;
+    memcpy(sl->tri, sh->tri, 3 * (size_t)sh->nsheet * sizeof *sl->tri);
+    uint32_t *o = &sl->tri[3 * (size_t)sh->nsheet];
     for (uint32_t f = sh->nsheet; f + 1 < sh->nfaces; f += 2) {
         const uint32_t *w = &sh->tri[3 * (size_t)f];   /* (a+ a- b-) (a+ b- b+) */
-        uint32_t ap = global_point(c, sh, w[0]), am = global_point(c, sh, w[1]);
-        uint32_t bm = global_point(c, sh, w[2]), bp = global_point(c, sh, w[5]);
-        uint32_t a = ap % n, b = bm % n;
-        int first = a < b ? ap < n : bp >= n;   /* diagonal a+ b- */
-        uint32_t *o = &out[3 * (size_t)f];
-        if (first) {
-            o[0] = ap, o[1] = am, o[2] = bm;
-            o[3] = ap, o[4] = bm, o[5] = bp;
-        } else {
-            o[0] = ap, o[1] = am, o[2] = bp;
-            o[3] = am, o[4] = bm, o[5] = bp;
+        const uint32_t q[4] = {w[0], w[1], w[2], w[5]};
+        uint32_t r = rim_index(c, c->verts[q[0] % sh->nverts], c->verts[q[2] % sh->nverts]);
+        if (r == UINT32_MAX) {
+            if (written)
+                o = split_wall(c, sh, q, o);
+            else
+                o = (uint32_t *)memcpy(o, w, 6 * sizeof *w) + 6;
+            sl->nfaces += 2;
+            continue;
         }
+        uint32_t first = c->rim_first[r], n = diamonds ? c->rim_first[r + 1] - first : 1;
+        uint32_t base = 2 * sh->nverts + sl->npts;
+        for (uint32_t j = 0; j < n; j++)
+            sl->pt[sl->npts++] = first + j;
+        o = n == 1 ? fan_wall(q, base, o) : rim_diamond(c, sh, q, r, base, o);
+        sl->nfaces += n == 1 ? 4 : 12;
+        sl->ndiamonds += n > 1;
     }
+    return 0;
+}
+
+/* Whether slab sl of sh at thickness h has crossing faces; the rim wall
+ * points are placed as pieces.h says. */
+static int slab_crosses(const ctx *c, const tg_shell *sh, const tg_mesh *s, const slab *sl,
+                        double h, double cell)
+{
+    size_t np = 2 * (size_t)sh->nverts;
+    double *p = malloc(3 * (np + sl->npts) * sizeof *p);
+    if (!p)
+        return 1;
+    for (uint32_t i = 0; i < np; i++)
+        tg_shell_point(sh, s, i, 1, h, &p[3 * (size_t)i]);
+    for (uint32_t j = 0; j < sl->npts; j++)
+        for (int i = 0; i < 3; i++) {
+            size_t k = 3 * (size_t)sl->pt[j] + (size_t)i;
+            p[3 * (np + j) + i] = c->rim_base[k] + h / 2 * c->rim_lift[k];
+        }
+    uint64_t n = tg_count_crossings(p, sl->tri, sl->nfaces, cell, 1);
+    free(p);
+    return n != 0;
+}
+
+/* The slab's faces in whole-mesh points (pieces.h): a rim wall point is
+ * 2 nverts + its number, the same in every level. */
+static void map_faces(const ctx *c, const tg_shell *sh, const slab *sl, uint32_t *out)
+{
+    uint32_t np = 2 * sh->nverts;
+    for (size_t i = 0; i < 3 * (size_t)sl->nfaces; i++) {
+        uint32_t q = sl->tri[i];
+        out[i] = q < np ? global_point(c, sh, q) : 2 * c->m->nverts + sl->pt[q - np];
+    }
+}
+
+/* Whether a slab of sh is valid at thickness h and h/4, into *sl and
+ * *diamonds: with diamonds on the rims that have them or, where those
+ * cross (on a coarse mesh, whose long rim chords pass near other sheet
+ * faces), with fans.  1 when one is, 0 when neither, -1 when memory runs
+ * out. */
+static int valid_slab(const ctx *c, const tg_shell *sh, const tg_mesh *s, double h, double cell,
+                      slab *sl, int *diamonds)
+{
+    for (*diamonds = 1; *diamonds >= 0; --*diamonds) {
+        slab_free(sl);
+        if (build_slab(c, sh, 0, *diamonds, sl) != 0)
+            return -1;
+        if (!slab_crosses(c, sh, s, sl, h, cell) && !slab_crosses(c, sh, s, sl, h / 4, cell))
+            return 1;
+        if (!sl->ndiamonds)
+            break;
+    }
+    return 0;
+}
+
+/* Adds slab sl of sh, in whole-mesh points, to pc.  1, or -1 when memory
+ * runs out. */
+static int write_piece(const ctx *c, const tg_shell *sh, const slab *sl, tg_piece_level *pc)
+{
+    uint32_t *tri = malloc(3 * (size_t)sl->nfaces * sizeof *tri);
+    int rc = tri && add_piece(pc, (map_faces(c, sh, sl, tri), tri), sl->nfaces) == 0 ? 1 : -1;
+    free(tri);
+    return rc;
 }
 
 /* Checks the piece of faces f[0 .. nf); when its slab is valid up to
@@ -399,6 +667,7 @@ static int try_piece(ctx *c, const uint32_t *f, uint32_t nf, double target, tg_p
     tg_shell sh;
     tg_thickness th;
     tg_diag d = {0};
+    slab sl = {0};
     int rc = -1;
     if (!a || tg_topology_compute(s, a, &t) != 0)
         goto out;
@@ -412,13 +681,16 @@ static int try_piece(ctx *c, const uint32_t *f, uint32_t nf, double target, tg_p
         double lim = fmin(SAMPLED_MARGIN * th.curvature, th.flip);
         double h = fmin(CHECK_SHARE * lim, target);
         double cell = fmax(h, 2 * sqrt(t.area / nf));
-        if (lim > 0 && !slab_crosses(&sh, s, h, cell) && !slab_crosses(&sh, s, h / 4, cell)) {
-            uint32_t *tri = malloc(3 * (size_t)sh.nfaces * sizeof *tri);
-            rc = tri && add_piece(pc, (map_faces(c, &sh, tri), tri), sh.nfaces) == 0 ? 1 : -1;
-            free(tri);
+        int diamonds, ok = lim > 0 ? valid_slab(c, &sh, s, h, cell, &sl, &diamonds) : 0;
+        if (ok < 0)
+            rc = -1;
+        else if (ok) {
+            slab_free(&sl);
+            rc = build_slab(c, &sh, 1, diamonds, &sl) == 0 ? write_piece(c, &sh, &sl, pc) : -1;
             pc->limit = fmin(pc->limit, h);
         }
     }
+    slab_free(&sl);
     tg_shell_free(&sh);
 out:
     tg_adjacency_free(a);
@@ -603,6 +875,10 @@ int tg_pieces_build(const tg_surface *s, const tg_mesh *m, tg_pieces *pc, tg_dia
     }
     memset(c.vlocal, 0xff, (size_t)m->nverts * sizeof *c.vlocal);
     memset(c.alocal, 0xff, ((size_t)m->nattrs + 1) * sizeof *c.alocal);
+    if (find_rims(&c) != 0) {
+        tg_diag_plain(d, "pieces: out of memory, or more points than 32 bits number");
+        goto out;
+    }
     if (find_balls(&c) != 0) {
         tg_diag_plain(d, c.centre ? "pieces: more than %d singular points" : "pieces: out of memory",
                       TG_PIECES_MAX_BALLS);
@@ -618,10 +894,16 @@ int tg_pieces_build(const tg_surface *s, const tg_mesh *m, tg_pieces *pc, tg_dia
     rc = build_levels(&c, order, pc, d);
     if (rc == 0) {
         pc->nballs = c.nballs, pc->centre = c.centre;
-        c.centre = NULL;
+        pc->nrims = c.nrims, pc->rim = c.rim, pc->rim_first = c.rim_first;
+        pc->nrimpts = c.nrimpts, pc->rim_base = c.rim_base, pc->rim_lift = c.rim_lift;
+        c.centre = NULL, c.rim = c.rim_first = NULL, c.rim_base = c.rim_lift = NULL;
     }
 out:
     free(c.centre);
+    free(c.rim);
+    free(c.rim_first);
+    free(c.rim_base);
+    free(c.rim_lift);
     free(c.key);
     free(c.flim);
     free(c.seed);

@@ -503,8 +503,9 @@ static double topology_limit(const tg_scad_print *p)
 }
 
 /* One level: [limit, [reach per ball], [piece faces, ...], first], each
- * piece's faces clockwise from outside into concat(b + u, b - u); first:
- * the thickness from which its balls change the topology. */
+ * piece's faces clockwise from outside into concat(b + u, b - u, rim wall
+ * points); first: the thickness from which its balls change the
+ * topology. */
 static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, double first,
                       int last)
 {
@@ -538,12 +539,15 @@ static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, doubl
 }
 
 /* The vertex normals of the print mesh (zero where singular: those
- * vertices are in no piece). */
+ * vertices are in no piece); the points of the walls on open rims as
+ * points and lifts (pieces.h). */
 static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg_pieces *pc,
                            const double *first)
 {
     put_vectors(b, id, "print_points", m->pos, m->nverts);
     put_vectors(b, id, "print_normals", m->vnormal, m->nverts);
+    put_vectors(b, id, "print_rim_points", pc->rim_base, pc->nrimpts);
+    put_vectors(b, id, "print_rim_lifts", pc->rim_lift, pc->nrimpts);
     put_vectors(b, id, "print_centres", pc->centre, pc->nballs);
     put_function(b, id, "print_levels");
     for (int i = 0; i < pc->nlevels; i++)
@@ -558,8 +562,8 @@ static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const 
     tg_out_printf(o, "\n// ---- Printable solid: toric_%s_print(scale, thickness, ball) ----\n"
                      "// No offset of the whole surface is a solid here, so the printable solid is a\n"
                      "// union(): a mesh of the surface (%lu triangles, chord error %.2g of its size)\n"
-                     "// cut into pieces whose own slabs (sheets at +-thickness/2, flat walls on\n"
-                     "// their rims) are each a valid solid, crossing sheets in different pieces,\n"
+                     "// cut into pieces whose own slabs (sheets at +-thickness/2, walls on their\n"
+                     "// rims) are each a valid solid, crossing sheets in different pieces,\n"
                      "// and a ball at each singular point (%lu) holding every point within\n"
                      "// thickness/2 of the faces cut away around it (those whose slab would not\n"
                      "// be valid at the level's thickness).  Levels trade ball size for\n"
@@ -652,7 +656,10 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
                    "               \" toric_@_print(..., merge = true) to make it anyway\"));\n"
                    "    b = scale * _toric_@_print_points();\n"
                    "    u = (thickness / 2) * _toric_@_print_normals();\n"
-                   "    p = concat(b + u, b - u);\n"
+                   "    // then the points inside the walls on open rims: on each wall, a little\n"
+                   "    // off the rim (so that a cut along a flat rim's plane misses them)\n"
+                   "    p = concat(b + u, b - u, scale * _toric_@_print_rim_points() +\n"
+                   "               (thickness / 2) * _toric_@_print_rim_lifts());\n"
                    "    union() {\n"
                    "        for (f = l[2])\n"
                    "            polyhedron(points = p, faces = f, convexity = 10);\n"

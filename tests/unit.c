@@ -606,11 +606,69 @@ static int closed_oriented(const uint32_t *tri, uint32_t lo, uint32_t hi)
     return ok;
 }
 
+/* The rim edge whose wall holds point j of pc's rim wall points. */
+static uint32_t rim_of_point(const tg_pieces *pc, uint32_t j)
+{
+    uint32_t k = 0;
+    while (k + 1 < pc->nrims && pc->rim_first[k + 1] <= j)
+        k++;
+    return k;
+}
+
+/* Whether point p of pc (pieces.h) stands on non-singular vertices of m:
+ * a sheet point on its own, a rim wall's point on both ends of its edge. */
+static int regular_point(const tg_mesh *m, const tg_pieces *pc, uint32_t p)
+{
+    uint32_t n = m->nverts, k;
+    if (p < 2 * n)
+        return !(m->vflags[p % n] & TG_VERT_SINGULAR);
+    if (p - 2 * n >= pc->nrimpts)
+        return 0;
+    k = rim_of_point(pc, p - 2 * n);
+    return !(m->vflags[pc->rim[2 * k]] & TG_VERT_SINGULAR) &&
+           !(m->vflags[pc->rim[2 * k + 1]] & TG_VERT_SINGULAR);
+}
+
+/* Whether every rim edge's wall points are corners of level l's faces as
+ * its wall makes them (a fan's one point: 4 corners; a diamond's five: 24,
+ * or 4 where its piece takes the fan) or, where the cut took its face, of
+ * none; all: never none. */
+static int rim_walls(const tg_mesh *m, const tg_pieces *pc, const tg_piece_level *l, int all)
+{
+    uint32_t *uses = calloc((size_t)pc->nrims + 1, sizeof *uses);
+    int ok = 1;
+    for (size_t i = 0; i < 3 * (size_t)l->nfaces; i++)
+        if (l->tri[i] >= 2 * m->nverts)
+            uses[rim_of_point(pc, l->tri[i] - 2 * m->nverts)]++;
+    for (uint32_t k = 0; k < pc->nrims; k++) {
+        uint32_t want = pc->rim_first[k + 1] - pc->rim_first[k] == 1 ? 4 : 24;
+        ok = ok && (uses[k] == want || uses[k] == 4 || (!all && uses[k] == 0));
+    }
+    free(uses);
+    return ok;
+}
+
+/* The rim edges whose walls in level l are diamonds: their five points
+ * corners of 24 faces (rim_walls). */
+static uint32_t rim_diamonds(const tg_mesh *m, const tg_pieces *pc, const tg_piece_level *l)
+{
+    uint32_t *uses = calloc((size_t)pc->nrims + 1, sizeof *uses), n = 0;
+    for (size_t i = 0; i < 3 * (size_t)l->nfaces; i++)
+        if (l->tri[i] >= 2 * m->nverts)
+            uses[rim_of_point(pc, l->tri[i] - 2 * m->nverts)]++;
+    for (uint32_t k = 0; k < pc->nrims; k++)
+        n += uses[k] == 24;
+    free(uses);
+    return n;
+}
+
 /* The printable union's pieces (pieces.h) of the cross-cap: every slab a
  * closed oriented surface on non-singular points, the walls two pieces
  * share the same triangles turned opposite ways (so union() removes them),
- * levels of growing cut and limit, balls that reach past their cut; the
- * Moebius strip, without singular points, one level of cut 0. */
+ * the walls on open rims fans or diamonds around their points, levels of
+ * growing cut and limit, balls that reach past their cut; the Moebius
+ * strip, without singular points, one level of cut 0, every rim edge's
+ * wall made. */
 TEST(pieces_are_closed_slabs_with_shared_walls)
 {
     tg_diag d = {0};
@@ -632,7 +690,7 @@ TEST(pieces_are_closed_slabs_with_shared_walls)
             for (uint32_t f = l->first[k]; f < l->first[k + 1]; f++) {
                 const uint32_t *t = &l->tri[3 * f];
                 uint32_t a = t[0], b = t[1], c = t[2], x;
-                CHECK(!(m->vflags[a % m->nverts] & TG_VERT_SINGULAR));
+                CHECK(regular_point(m, &pc, a) && regular_point(m, &pc, b) && regular_point(m, &pc, c));
                 int odd = 0;    /* sort the corners, counting swaps */
                 if (a > b) x = a, a = b, b = x, odd ^= 1;
                 if (b > c) x = b, b = c, c = x, odd ^= 1;
@@ -640,6 +698,7 @@ TEST(pieces_are_closed_slabs_with_shared_walls)
                 kf[f] = (keyed_face){{a, b, c}, k, odd};
             }
         }
+        CHECK(rim_walls(m, &pc, l, 0));
         qsort(kf, l->nfaces, sizeof *kf, cmp_keyed_face);
         for (uint32_t f = 0; f + 1 < l->nfaces; f++)
             if (!cmp_keyed_face(&kf[f], &kf[f + 1])) {
@@ -652,9 +711,10 @@ TEST(pieces_are_closed_slabs_with_shared_walls)
     tg_job_free(job);
     job = job_of(moebius_spec, 24, 8, &d);
     CHECK(job && !tg_pieces_build(tg_job_surface(job), tg_job_get_mesh(job), &pc, &d));
-    CHECK(pc.nballs == 0 && pc.nlevels == 1 && pc.level[0].npieces >= 1);
+    CHECK(pc.nballs == 0 && pc.nlevels == 1 && pc.level[0].npieces >= 1 && pc.nrims > 0);
     for (uint32_t k = 0; k < pc.level[0].npieces; k++)
         CHECK(closed_oriented(pc.level[0].tri, pc.level[0].first[k], pc.level[0].first[k + 1]));
+    CHECK(rim_walls(tg_job_get_mesh(job), &pc, &pc.level[0], 1));
     tg_pieces_free(&pc);
     tg_job_free(job);
 }
@@ -662,6 +722,29 @@ TEST(pieces_are_closed_slabs_with_shared_walls)
 /* Exact corner normals point to the same side as their own face, for every
  * catalogue surface: seams, poles, the Moebius core and singular points get
  * the right normal on each corner. */
+/* The walls on the pentagon patch's open rims (pieces.h): fans, and
+ * diamonds where the normals twist fast next to its smooth corner (0,0),
+ * every piece still a closed oriented surface. */
+TEST(rim_walls_are_fans_and_diamonds)
+{
+    tg_diag d = {0};
+    tg_mesh_options mo = {.tolerance = 1e-3};
+    tg_job *job = tg_job_from_file("tests/print/pentagon_patch.toric", NULL, 0, &d);
+    CHECK(job && !tg_job_mesh(job, &mo, &d));
+    const tg_mesh *m = tg_job_get_mesh(job);
+    tg_pieces pc;
+    CHECK(!tg_pieces_build(tg_job_surface(job), m, &pc, &d));
+    CHECK(pc.nrims > 0 && pc.nrimpts > pc.nrims && pc.rim_first[pc.nrims] == pc.nrimpts);
+    for (int i = 0; i < pc.nlevels; i++) {
+        const tg_piece_level *l = &pc.level[i];
+        for (uint32_t k = 0; k < l->npieces; k++)
+            CHECK(closed_oriented(l->tri, l->first[k], l->first[k + 1]));
+        CHECK(rim_walls(m, &pc, l, 0) && rim_diamonds(m, &pc, l) > 0);
+    }
+    tg_pieces_free(&pc);
+    tg_job_free(job);
+}
+
 TEST(catalogue_normals_agree_with_faces)
 {
     static const char *const names[] = {
@@ -792,7 +875,8 @@ int main(int argc, char **argv)
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
         T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
-        T(pieces_are_closed_slabs_with_shared_walls), T(thickened_sphere_fills_at_its_diameter),
+        T(pieces_are_closed_slabs_with_shared_walls), T(rim_walls_are_fans_and_diamonds),
+        T(thickened_sphere_fills_at_its_diameter),
         T(thickening_balls_change_a_cavity),
         T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
     };
