@@ -32,9 +32,9 @@
 #                         of H where H >= 2 % of the diagonal (the print
 #                         mesh's chord error, 3e-4 of the diagonal, is then
 #                         1.5 % of H), within 3 % below; the walls on open
-#                         rims stand at most 12 % of H inside the exact rim
-#                         (they stand on the mesh's boundary edges, whose
-#                         chords of the rim the mesher does not bound)
+#                         rims within 3 % of H of the exact wall (the normal
+#                         lines along the exact rim; measured up to 1.4 %,
+#                         on the pentagon patch, whose normals twist most)
 #   print-cgal-NAME       the second STL inside a difference() with a cube
 #                         (OpenSCAD 2021.01, CGAL), no warning, admesh clean
 #   print-manifold-NAME-K manifold-3d (when installed): NoError, parts =
@@ -145,10 +145,10 @@ one_thickness() {
     fi
     lim=$(awk -v h="$h" -v d="$diag" 'BEGIN { print (h >= 0.02 * d * (1 - 1e-9)) ? 0.02 : 0.03 }')
     if awk -v x="$(key dev_out "$c")" -v y="$(key dev_in "$c")" -v l="$lim" -v r="$(key rim_inset "$c")" \
-           'BEGIN { exit !(x <= l && y <= l && r <= 0.12) }'; then
+           'BEGIN { exit !(x <= l && y <= l && r <= 0.03) }'; then
         pass "print-dev-$n-$k" "max $(key dev_out "$c") / $(key dev_in "$c") of H (p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c")), rim walls inset up to $(key rim_inset "$c") of H"
     else
-        fail "print-dev-$n-$k" "max $(key dev_out "$c") / $(key dev_in "$c") of H ($lim), p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c"), rim walls inset up to $(key rim_inset "$c") of H (12 %)"
+        fail "print-dev-$n-$k" "max $(key dev_out "$c") / $(key dev_in "$c") of H ($lim), p99 $(key dev_out_p99 "$c") / $(key dev_in_p99 "$c"), rim walls inset up to $(key rim_inset "$c") of H (3 %)"
     fi
 }
 
