@@ -771,6 +771,20 @@ static uint32_t rim_diamonds(const tg_mesh *m, const tg_pieces *pc, const tg_pie
     return n;
 }
 
+/* The job of the spec at path meshed to tolerance, its pieces in *pc;
+ * NULL (nothing to free) when any stage fails. */
+static tg_job *pieces_of(const char *path, double tolerance, tg_pieces *pc)
+{
+    tg_diag d = {0};
+    tg_mesh_options mo = {.tolerance = tolerance};
+    tg_job *job = tg_job_from_file(path, NULL, 0, &d);
+    if (job && !tg_job_mesh(job, &mo, &d) &&
+        !tg_pieces_build(tg_job_surface(job), tg_job_get_mesh(job), pc, &d))
+        return job;
+    tg_job_free(job);
+    return NULL;
+}
+
 /* The printable union's pieces (pieces.h) of the cross-cap: every slab a
  * closed oriented surface on non-singular points, the walls two pieces
  * share the same triangles turned opposite ways (so union() removes them),
@@ -780,13 +794,10 @@ static uint32_t rim_diamonds(const tg_mesh *m, const tg_pieces *pc, const tg_pie
  * wall made. */
 TEST(pieces_are_closed_slabs_with_shared_walls)
 {
-    tg_diag d = {0};
-    tg_mesh_options mo = {.tolerance = 2e-3};
-    tg_job *job = tg_job_from_file("scenes/cross_cap.toric", NULL, 0, &d);
-    CHECK(job && !tg_job_mesh(job, &mo, &d));
-    const tg_mesh *m = tg_job_get_mesh(job);
     tg_pieces pc;
-    CHECK(!tg_pieces_build(tg_job_surface(job), m, &pc, &d));
+    tg_job *job = pieces_of("scenes/cross_cap.toric", 2e-3, &pc);
+    CHECK(job);
+    const tg_mesh *m = tg_job_get_mesh(job);
     CHECK(pc.nballs == 2 && pc.nlevels >= 2);
     for (int i = 0; i < pc.nlevels; i++) {
         const tg_piece_level *l = &pc.level[i];
@@ -818,6 +829,7 @@ TEST(pieces_are_closed_slabs_with_shared_walls)
     }
     tg_pieces_free(&pc);
     tg_job_free(job);
+    tg_diag d = {0};
     job = job_of(moebius_spec, 24, 8, &d);
     CHECK(job && !tg_pieces_build(tg_job_surface(job), tg_job_get_mesh(job), &pc, &d));
     CHECK(pc.nballs == 0 && pc.nlevels == 1 && pc.level[0].npieces >= 1 && pc.nrims > 0);
@@ -828,21 +840,15 @@ TEST(pieces_are_closed_slabs_with_shared_walls)
     tg_job_free(job);
 }
 
-/* Exact corner normals point to the same side as their own face, for every
- * catalogue surface: seams, poles, the Moebius core and singular points get
- * the right normal on each corner. */
 /* The walls on the pentagon patch's open rims (pieces.h): fans, and
  * diamonds where the normals twist fast next to its smooth corner (0,0),
  * every piece still a closed oriented surface. */
 TEST(rim_walls_are_fans_and_diamonds)
 {
-    tg_diag d = {0};
-    tg_mesh_options mo = {.tolerance = 1e-3};
-    tg_job *job = tg_job_from_file("tests/print/pentagon_patch.toric", NULL, 0, &d);
-    CHECK(job && !tg_job_mesh(job, &mo, &d));
-    const tg_mesh *m = tg_job_get_mesh(job);
     tg_pieces pc;
-    CHECK(!tg_pieces_build(tg_job_surface(job), m, &pc, &d));
+    tg_job *job = pieces_of("tests/print/pentagon_patch.toric", 1e-3, &pc);
+    CHECK(job);
+    const tg_mesh *m = tg_job_get_mesh(job);
     CHECK(pc.nrims > 0 && pc.nrimpts > pc.nrims && pc.rim_first[pc.nrims] == pc.nrimpts);
     for (int i = 0; i < pc.nlevels; i++) {
         const tg_piece_level *l = &pc.level[i];
@@ -854,6 +860,9 @@ TEST(rim_walls_are_fans_and_diamonds)
     tg_job_free(job);
 }
 
+/* Exact corner normals point to the same side as their own face, for every
+ * catalogue surface: seams, poles, the Moebius core and singular points get
+ * the right normal on each corner. */
 TEST(catalogue_normals_agree_with_faces)
 {
     static const char *const names[] = {
