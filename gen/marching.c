@@ -145,26 +145,22 @@ uint32_t tg_soup_add_vertex(tg_soup *s, const double x[3], const double q[3], in
     return s->nverts++;
 }
 
-int tg_soup_add_face(tg_soup *s, uint32_t a, uint32_t b, uint32_t c)
+static int add_face(march *m, uint32_t a, uint32_t b, uint32_t c)
 {
+    tg_soup *s = m->out;
     if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX ||
         make_room((void **)&s->tri, s->nfaces, &s->capfaces, 3, sizeof *s->tri, 8192))
         return -1;
+    if (s->nfaces >= TG_MAX_FACES) {
+        tg_diag_plain(m->d, "the sampled solid would have more than %d triangles: the "
+                            "thickness is too small for the surface's size", TG_MAX_FACES);
+        return -2;
+    }
     uint32_t *t = &s->tri[3 * (size_t)s->nfaces++];
     t[0] = a;
     t[1] = b;
     t[2] = c;
     return 0;
-}
-
-static int add_face(march *m, uint32_t a, uint32_t b, uint32_t c)
-{
-    if (m->out->nfaces >= TG_MAX_FACES) {
-        tg_diag_plain(m->d, "the sampled solid would have more than %d triangles: the "
-                            "thickness is too small for the surface's size", TG_MAX_FACES);
-        return -2;
-    }
-    return tg_soup_add_face(m->out, a, b, c);
 }
 
 /* Cuts tetrahedron TETS[k] of the current cube. */

@@ -36,9 +36,6 @@ int tg_march(const tg_field *f, double level, tg_soup *out, tg_diag *d);
 /* Appends a vertex at x with foot q; its index, or UINT32_MAX when memory
  * runs out. */
 uint32_t tg_soup_add_vertex(tg_soup *s, const double x[3], const double q[3], int apex);
-/* Appends face (a, b, c); -1 when memory runs out (or an index is
- * UINT32_MAX, a failed tg_soup_add_vertex). */
-int tg_soup_add_face(tg_soup *s, uint32_t a, uint32_t b, uint32_t c);
 void tg_soup_free(tg_soup *s);
 
 #endif

@@ -147,16 +147,17 @@ static tg_mesh *decimated(const tg_soup *sp, double err)
 }
 
 /* Crossing faces of m with its points as STL writes them (float32, whose
- * rounding can matter where two sheets nearly touch); 1 when memory runs
- * out, so that the caller stays on the safe side. */
-static uint64_t crossings_as_written(const tg_mesh *m, double cell)
+ * rounding can matter where two sheets nearly touch): with mark (nfaces
+ * entries) every pair, both faces marked, else up to the first; not 0 when
+ * memory runs out, so that the caller stays on the safe side. */
+static uint64_t crossings_as_written(const tg_mesh *m, double cell, uint8_t *mark)
 {
     double *p = malloc(3 * ((size_t)m->nverts + 1) * sizeof *p);
     if (!p)
-        return 1;
+        return UINT64_MAX;
     for (size_t i = 0; i < 3 * (size_t)m->nverts; i++)
         p[i] = (float)m->pos[i];
-    uint64_t n = tg_count_crossings(p, m->tri, m->nfaces, cell, 1);
+    uint64_t n = tg_mark_crossings(p, m->tri, m->nfaces, cell, mark ? 0 : 1, mark);
     free(p);
     return n;
 }
@@ -204,35 +205,25 @@ static int drop_specks(tg_soup *sp, double min_vol)
     return dropped;
 }
 
-/* Where faces of m cross, as their centroids appended to *at (*n of them,
+/* The centroids of the faces of m marked, appended to *at (*n of them,
  * room for MAX_AVOID): 0, or -1 when there are more or memory runs out. */
-static int crossing_places(const tg_mesh *m, double cell, double **at, uint32_t *n)
+static int crossing_places(const tg_mesh *m, const uint8_t *mark, double **at, uint32_t *n)
 {
-    double *p = malloc(3 * ((size_t)m->nverts + 1) * sizeof *p);
-    uint8_t *mark = calloc((size_t)m->nfaces + 1, 1);
-    int rc = p && mark ? 0 : -1;
-    for (size_t i = 0; !rc && i < 3 * (size_t)m->nverts; i++)
-        p[i] = (float)m->pos[i];
-    if (!rc && tg_mark_crossings(p, m->tri, m->nfaces, cell, 0, mark) == UINT64_MAX)
-        rc = -1;
-    if (!rc && !*at && !(*at = malloc(3 * MAX_AVOID * sizeof **at)))
-        rc = -1;
-    for (uint32_t f = 0; !rc && f < m->nfaces; f++) {
+    if (!*at && !(*at = malloc(3 * MAX_AVOID * sizeof **at)))
+        return -1;
+    for (uint32_t f = 0; f < m->nfaces; f++) {
         if (!mark[f])
             continue;
-        if (*n == MAX_AVOID) {
-            rc = -1;
-            break;
-        }
+        if (*n == MAX_AVOID)
+            return -1;
         const uint32_t *t = &m->tri[3 * (size_t)f];
         for (int k = 0; k < 3; k++)
-            (*at)[3 * (size_t)*n + k] = (p[3 * (size_t)t[0] + k] + p[3 * (size_t)t[1] + k] +
-                                         p[3 * (size_t)t[2] + k]) / 3;
+            (*at)[3 * (size_t)*n + k] = (m->pos[3 * (size_t)t[0] + k] +
+                                         m->pos[3 * (size_t)t[1] + k] +
+                                         m->pos[3 * (size_t)t[2] + k]) / 3;
         (*n)++;
     }
-    free(p);
-    free(mark);
-    return rc;
+    return 0;
 }
 
 /* The boundary that soup (the level set at h/2) gives: decimated within
@@ -267,15 +258,22 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
     *st = raw;
     tg_mesh *out = decimated(soup, err);
     if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler &&
-        crossings_as_written(out, h) == 0) {
+        crossings_as_written(out, h, NULL) == 0) {
         tg_mesh_free(whole);
         return out;
     }
     tg_mesh_free(out);
     *st = raw;
-    if (trusted || crossings_as_written(whole, h) == 0)
+    if (trusted)
         return whole;
-    *crossed = crossing_places(whole, h, avoid, navoid) ? -1 : 1;
+    uint8_t *mark = calloc((size_t)whole->nfaces + 1, 1);
+    uint64_t n = mark ? crossings_as_written(whole, h, mark) : UINT64_MAX;
+    if (n == 0) {
+        free(mark);
+        return whole;
+    }
+    *crossed = n == UINT64_MAX || crossing_places(whole, mark, avoid, navoid) ? -1 : 1;
+    free(mark);
     tg_mesh_free(whole);
     return NULL;
 }
@@ -309,8 +307,6 @@ static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats
             break;
         out = finished(&soup, h, SIMPLIFY_SHARE * acc * h, split == 0, st, &avoid, &navoid,
                        &crossed, d);
-        if (out)
-            st->level_splits = (uint32_t)split;
         if (crossed < 0)
             attempt = SPLIT_TRIES - 1;  /* the last attempt: no splits */
     }

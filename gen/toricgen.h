@@ -405,9 +405,6 @@ typedef struct {
     uint32_t shells;        /* connected components of the boundary */
     long euler;             /* of the whole boundary */
     uint32_t triangles_sampled; /* before simplification */
-    uint32_t level_splits;  /* edges split onto the offset, across creases
-                               and where it curves (0 when that made faces
-                               cross, and they were left as marched) */
 } tg_solid_stats;
 
 /* Builds the boundary of that solid as one closed, oriented 2-manifold
