@@ -372,8 +372,10 @@ static int needs_print(const tg_shell *sh, const tg_thickness *th)
  * when they cannot be made (the library then says why). */
 static int print_build(const tg_job *job, double tol, tg_mesh **pm, tg_pieces *pc, tg_diag *d)
 {
+    /* isotropic: the pieces are cut along the double curves, which long
+     * faces would cross at shallow angles */
     tg_mesh_options mo = {.tolerance = tol > 0 ? tol : TG_SCAD_PRINT_TOLERANCE,
-                          .max_faces = TG_SCAD_PRINT_MAX_FACES};
+                          .max_faces = TG_SCAD_PRINT_MAX_FACES, .isotropic = 1};
     *pm = tg_mesh_build(&job->surf, &mo, d);
     return *pm ? tg_pieces_build(&job->surf, *pm, pc, d) : -1;
 }

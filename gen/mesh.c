@@ -256,14 +256,19 @@ tg_mesh *tg_mesh_build(const tg_surface *s, const tg_mesh_options *opt, tg_diag 
     if (tg_domain_init(&dm, s, res[0], res[1], uniform && opt->spacing == TG_SPACING_PARAM, d))
         return NULL;
     uint32_t cap = opt->max_faces > 0 && opt->max_faces < TG_MAX_FACES ? opt->max_faces : TG_MAX_FACES;
-    if (tg_wmesh_init(&w, &dm, cap, d) == 0 && base_faces(&w, &dm) == 0) {
+    int ready = tg_wmesh_init(&w, &dm, cap, d) == 0;
+    if (ready) {
+        /* before the first vertex: rough[] depends on isotropic */
+        w.uv_exact = opt->uv_exact;
+        w.isotropic = opt->isotropic;
+    }
+    if (ready && base_faces(&w, &dm) == 0) {
         double tol = 0;
         if (!uniform) {
             double rel = opt->tolerance > 0 ? opt->tolerance
                          : s->tolerance > 0 ? s->tolerance : DEFAULT_TOLERANCE;
             tol = opt->tolerance_abs > 0 ? opt->tolerance_abs : rel * tg_box_diagonal(w.pos, w.nv);
         }
-        w.uv_exact = opt->uv_exact;
         if (uniform || tg_refine(&w, tol) == 0)
             m = tg_assemble(&w, d);
         if (m && !s->at_infinity && refuse_degenerate(m, s, d)) {

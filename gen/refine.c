@@ -102,6 +102,28 @@ static void projective_grid(tg_wmesh *w)
         }
 }
 
+static int surface_at(const tg_wmesh *w, const tg_dpt *p, double x[3], double n[3]);
+
+/* Whether the collapsed row u0 = i is a singular point (an apex, a horn
+ * point): the normals just off it, around the angle, disagree.  At a pole
+ * they agree. */
+static int singular_row(const tg_wmesh *w, int i)
+{
+    const tg_domain *dm = w->dm;
+    double n0[3] = {0, 0, 0};
+    for (int k = 0; k < 8; k++) {
+        tg_dpt p = {{i + (i == 0 ? 1e-3 : -1e-3), dm->n[1] * (k + 0.5) / 8}, 0};
+        double x[3], n[3];
+        if (!surface_at(w, &p, x, n) || !(n[0] || n[1] || n[2]))
+            return 1;
+        if (k == 0)
+            memcpy(n0, n, sizeof n0);
+        else if (dist3(n, n0) > 0.01)
+            return 1;
+    }
+    return 0;
+}
+
 int tg_wmesh_init(tg_wmesh *w, const tg_domain *dm, uint32_t max_faces, tg_diag *d)
 {
     memset(w, 0, sizeof *w);
@@ -125,6 +147,10 @@ int tg_wmesh_init(tg_wmesh *w, const tg_domain *dm, uint32_t max_faces, tg_diag 
         memset(w->gridv, 0xff, n * sizeof *w->gridv);
         if (w->s->at_infinity)
             projective_grid(w);
+        for (int e = 0; e < 2; e++) {
+            int i = e ? dm->n[0] : 0;
+            w->rough_row[e] = dm->row[i] == TG_EDGE_POINT && !w->s->at_infinity && singular_row(w, i);
+        }
     }
     return 0;
 oom:
@@ -141,6 +167,7 @@ void tg_wmesh_free(tg_wmesh *w)
     tg_big_free(w->vpt);
     tg_big_free(w->pos);
     tg_big_free(w->coll);
+    tg_big_free(w->rough);
     tg_big_free(w->tri);
     tg_big_free(w->cu);
     tg_big_free(w->fchart);
@@ -181,7 +208,7 @@ uint32_t tg_wmesh_vertex(tg_wmesh *w, const tg_dpt *corner)
         uint32_t cap = next_cap(w->capv, v + 1);
         if (resize((void **)&w->vpt, sizeof *w->vpt, cap) ||
             resize((void **)&w->pos, 3 * sizeof *w->pos, cap) ||
-            resize((void **)&w->coll, 1, cap)) {
+            resize((void **)&w->coll, 1, cap) || resize((void **)&w->rough, 1, cap)) {
             tg_diag_plain(w->d, "out of memory");
             return UINT32_MAX;
         }
@@ -202,6 +229,15 @@ uint32_t tg_wmesh_vertex(tg_wmesh *w, const tg_dpt *corner)
         return UINT32_MAX;
     }
     w->coll[v] = (uint8_t)tg_domain_collapsed(w->dm, &p);
+    const double *nv = node >= 0 ? &w->gnrm[3 * (size_t)node] : n;
+    /* a polygon domain's singular corners are left to the normal part:
+     * there the surface runs into the corner like a high power, sideways
+     * too, and the whole distance would not shrink with the faces.  So are
+     * isotropic meshes': the print pieces of the cross-cap cut from a mesh
+     * refined that way at its pinch points make CGAL's union fail an
+     * assertion */
+    w->rough[v] = !w->dm->polygon && !w->isotropic &&
+                  (w->coll[v] ? w->rough_row[p.u[0] != 0] : !(nv[0] || nv[1] || nv[2]));
     w->nv++;
     if (gs) {
         *gs = v;
@@ -299,9 +335,12 @@ static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int
             flat[i] += b[k] * w->pos[3 * (size_t)v[k] + i];
     if (!surface_at(w, &p, x, n))
         return INFINITY;
+    /* next to a singular point the normal part misses what the
+     * parametrization's sideways drift adds */
+    int normal_only = !w->uv_exact && !w->rough[v[0]] && !w->rough[v[1]] && !w->rough[v[2]];
     if (boundary_edge < 0)
-        return chord_gap(x, flat, n, !w->uv_exact, NULL, NULL);
-    return chord_gap(x, flat, n, !w->uv_exact, &w->pos[3 * (size_t)v[boundary_edge]],
+        return chord_gap(x, flat, n, normal_only, NULL, NULL);
+    return chord_gap(x, flat, n, normal_only, &w->pos[3 * (size_t)v[boundary_edge]],
                      &w->pos[3 * (size_t)v[(boundary_edge + 1) % 3]]);
 }
 
@@ -313,21 +352,39 @@ static double deviation(const tg_wmesh *w, uint32_t f, const double b[3], int bo
 
 /* ---- edges ---------------------------------------------------------------- */
 
+/* An edge and what its midpoint measured, in 40 bytes: the deviation and
+ * the gap are kept over the length, which floats hold at any scale. */
 typedef struct {
     uint32_t lo, hi, f[2];
-    double err;             /* its midpoint's deviation, < 0: not measured */
     double len;             /* length of the path end, midpoint, end on the surface */
+    float err_rel;          /* its midpoint's deviation / len, < 0: not measured */
+    float gap_rel[3];       /* (surface midpoint - the chord's) / len */
 } edge_rec;
+
+/* The deviation at edge r's midpoint (r measured). */
+static double edge_err(const edge_rec *r)
+{
+    return r->len > 0 ? r->err_rel * r->len : 0;
+}
 
 typedef struct {
     size_t cap;
     edge_rec *e;            /* lo == UINT32_MAX: empty */
     size_t n;
+    double tol;
+    double floor;           /* curvature below which edges are sized by length */
+    int by_length;          /* bisect longest edges (isotropic), not by size */
 } edge_map;
+
+/* Where the probe for edge (lo, hi) starts. */
+static size_t edge_home(const edge_map *m, uint32_t lo, uint32_t hi)
+{
+    return tg_mix64(((uint64_t)lo << 32) | hi) & (m->cap - 1);
+}
 
 static size_t edge_slot(const edge_map *m, uint32_t lo, uint32_t hi)
 {
-    size_t i = tg_mix64(((uint64_t)lo << 32) | hi) & (m->cap - 1);
+    size_t i = edge_home(m, lo, hi);
     while (m->e[i].lo != UINT32_MAX && (m->e[i].lo != lo || m->e[i].hi != hi))
         i = (i + 1) & (m->cap - 1);
     return i;
@@ -336,7 +393,7 @@ static size_t edge_slot(const edge_map *m, uint32_t lo, uint32_t hi)
 static int edge_map_init(edge_map *m, size_t cap)
 {
     m->cap = 1024;
-    while (m->cap < 2 * cap)
+    while (3 * m->cap < 4 * cap)
         m->cap *= 2;
     m->n = 0;
     m->e = tg_big_alloc(m->cap * sizeof *m->e);
@@ -359,6 +416,9 @@ static int edge_map_grow(edge_map *m)
             big.n++;
         }
     tg_big_free(m->e);
+    big.tol = m->tol;
+    big.floor = m->floor;
+    big.by_length = m->by_length;
     *m = big;
     return 0;
 }
@@ -366,13 +426,13 @@ static int edge_map_grow(edge_map *m)
 /* Records that face f uses edge (a, b). */
 static int edge_add(edge_map *m, uint32_t a, uint32_t b, uint32_t f)
 {
-    if (2 * (m->n + 1) > m->cap && edge_map_grow(m))
+    if (4 * (m->n + 1) > 3 * m->cap && edge_map_grow(m))
         return -1;
     uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
     size_t i = edge_slot(m, lo, hi);
     edge_rec *r = &m->e[i];
     if (r->lo == UINT32_MAX) {
-        r->lo = lo, r->hi = hi, r->f[0] = f, r->f[1] = UINT32_MAX, r->err = -1;
+        r->lo = lo, r->hi = hi, r->f[0] = f, r->f[1] = UINT32_MAX, r->err_rel = -1;
         m->n++;
     } else if (r->f[1] == UINT32_MAX) {
         r->f[1] = f;
@@ -405,12 +465,22 @@ static uint32_t edge_other(const edge_map *m, uint32_t a, uint32_t b, uint32_t f
 
 static void edge_remove(edge_map *m, uint32_t a, uint32_t b)
 {
-    /* entries are only ever replaced by their halves: mark as a tombstone
-     * that keeps probing chains intact */
+    /* backward-shift deletion: the entries after the hole that probed past
+     * it move up, so no tombstone stays behind and the map holds only the
+     * edges that exist */
     uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-    edge_rec *r = &m->e[edge_slot(m, lo, hi)];
-    if (r->lo != UINT32_MAX)
-        r->f[0] = r->f[1] = UINT32_MAX;
+    size_t mask = m->cap - 1, i = edge_slot(m, lo, hi);
+    if (m->e[i].lo == UINT32_MAX)
+        return;
+    for (size_t j = (i + 1) & mask; m->e[j].lo != UINT32_MAX; j = (j + 1) & mask) {
+        size_t home = edge_home(m, m->e[j].lo, m->e[j].hi);
+        if (((j - home) & mask) >= ((j - i) & mask)) {
+            m->e[i] = m->e[j];
+            i = j;
+        }
+    }
+    m->e[i].lo = UINT32_MAX;
+    m->n--;
 }
 
 /* The edge of face f at corner k lies on the surface's boundary. */
@@ -420,19 +490,34 @@ static int on_boundary(const edge_map *em, const tg_wmesh *w, uint32_t f, int k)
            UINT32_MAX;
 }
 
+/* x rounded up to a float, so a stored error is never below the measured
+ * one. */
+static float float_up(double x)
+{
+    float f = (float)x;
+    return f < x ? nextafterf(f, INFINITY) : f;
+}
+
 /* The record of the edge of face f at corner k, its midpoint measured
  * (once per edge: both faces see the same midpoint). */
 static const edge_rec *measured_edge(const tg_wmesh *w, edge_map *em, uint32_t f, int k)
 {
     uint32_t a = w->tri[3 * (size_t)f + k], b = w->tri[3 * (size_t)f + (k + 1) % 3];
     edge_rec *r = &em->e[edge_slot(em, a < b ? a : b, a < b ? b : a)];
-    if (r->err < 0) {
+    if (r->err_rel < 0) {
         double bc[3] = {0, 0, 0}, x[3], da[3], db[3];
         bc[k] = bc[(k + 1) % 3] = 0.5;
-        r->err = deviation_at(w, f, bc, r->f[1] == UINT32_MAX ? k : -1, x);
+        double err = deviation_at(w, f, bc, r->f[1] == UINT32_MAX ? k : -1, x);
         sub3(x, &w->pos[3 * (size_t)a], da);
         sub3(x, &w->pos[3 * (size_t)b], db);
-        r->len = isfinite(r->err) ? norm3(da) + norm3(db) : INFINITY;
+        double len = isfinite(err) ? norm3(da) + norm3(db) : INFINITY;
+        r->len = len;
+        r->err_rel = !isfinite(err) ? INFINITY : len > 0 ? float_up(err / len) : 0;
+        for (int i = 0; i < 3; i++)
+            r->gap_rel[i] = isfinite(err) && len > 0
+                                ? (float)((x[i] - 0.5 * (w->pos[3 * (size_t)a + i] +
+                                                         w->pos[3 * (size_t)b + i])) / len)
+                                : 0;
     }
     return r;
 }
@@ -442,7 +527,7 @@ static double face_error(const tg_wmesh *w, edge_map *em, uint32_t f)
 {
     double e = 0;
     for (int k = 0; k < 3; k++)
-        e = fmax(e, measured_edge(w, em, f, k)->err);
+        e = fmax(e, edge_err(measured_edge(w, em, f, k)));
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
     return fmax(e, deviation(w, f, c, -1));
 }
@@ -476,25 +561,115 @@ static double len2(const tg_wmesh *w, uint32_t a, uint32_t b)
     return dot3(e, e);
 }
 
-/* Corner k such that edge (k, k+1) is the longest of face f; ties go to the
- * edge with the smaller vertex pair, so both faces of an edge agree.  The
- * length is taken through the edge's surface midpoint: a surface that
- * crosses itself can bring an edge's ends together while the surface
- * between them bulges, and the straight length would never pick it. */
-static int longest(const tg_wmesh *w, edge_map *em, uint32_t f)
+/* The determinant of the 3 x 3 matrix m. */
+static double det3(const double m[3][3])
+{
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+/* The sizes of face f's edges in the metric of its chord error: |H|(e, e)
+ * / 8, where H is the second fundamental form that the edges' signed
+ * midpoint gaps give (H(e, e) = 8 gap for each edge, three equations in
+ * the face's plane) and |H| is H with its eigenvalues made positive.  An
+ * edge of size s has a chord error of about s, except that along an
+ * asymptotic direction of a saddle H(e, e) vanishes while |H|(e, e) still
+ * counts the twist that the face's interior sees.  Returns 0 where the face
+ * or a midpoint is degenerate. */
+static int metric_sizes(const tg_wmesh *w, edge_map *em, uint32_t f, double size[3])
 {
     const uint32_t *v = &w->tri[3 * (size_t)f];
+    double e[3][3], n[3], u[3], t[3], m[3][3], g[3], len2e[3];
+    /* edges in units of the first, so the equations stay in range at any
+     * size (the sizes do not depend on the unit) */
+    double unit = dist3(&w->pos[3 * (size_t)v[1]], &w->pos[3 * (size_t)v[0]]);
+    if (!(unit > 0))
+        return 0;
+    for (int k = 0; k < 3; k++) {
+        sub3(&w->pos[3 * (size_t)v[(k + 1) % 3]], &w->pos[3 * (size_t)v[k]], e[k]);
+        for (int i = 0; i < 3; i++)
+            e[k][i] /= unit;
+    }
+    cross3(e[0], e[1], n);
+    memcpy(u, e[0], sizeof u);
+    if (!normalize3(n) || !normalize3(u))
+        return 0;
+    cross3(n, u, t);
+    for (int k = 0; k < 3; k++) {
+        const edge_rec *r = measured_edge(w, em, f, k);
+        if (!isfinite(r->len))
+            return 0;
+        double x = dot3(e[k], u), y = dot3(e[k], t);
+        double gap[3] = {r->gap_rel[0] * r->len, r->gap_rel[1] * r->len, r->gap_rel[2] * r->len};
+        m[k][0] = x * x, m[k][1] = 2 * x * y, m[k][2] = y * y;
+        g[k] = 8 * dot3(gap, n);
+        len2e[k] = x * x + y * y;
+    }
+    /* H = [a b; b c] from a x^2 + 2 b x y + c y^2 = g, by Cramer's rule */
+    double det = det3(m), h[3];
+    if (!(fabs(det) > 0))
+        return 0;
+    for (int c = 0; c < 3; c++) {
+        double mc[3][3];
+        memcpy(mc, m, sizeof mc);
+        for (int k = 0; k < 3; k++)
+            mc[k][c] = g[k];
+        h[c] = det3(mc) / det;
+    }
+    double mean = (h[0] + h[2]) / 2, rad = hypot((h[0] - h[2]) / 2, h[1]);
+    double l1 = mean + rad, l2 = mean - rad;
+    for (int k = 0; k < 3; k++) {
+        double q;
+        if (l2 >= 0)
+            q = g[k];
+        else if (l1 <= 0)
+            q = -g[k];
+        else    /* |H| = (l1 + l2) P1 - l2 I with P1 = (H - l2 I) / (l1 - l2) */
+            q = (l1 + l2) * (g[k] - l2 * len2e[k]) / (l1 - l2) - l2 * len2e[k];
+        size[k] = q / 8;
+    }
+    return 1;
+}
+
+/* Corner k such that edge (k, k+1) is the largest of face f: by length,
+ * or by its size in the metric of the chord error (metric_sizes, at least
+ * the midpoint's own deviation, and a length on a sphere of curvature
+ * em->floor where the surface is flatter than that), which makes faces
+ * long where the surface is straight and short across its bends.  Ties go
+ * to the edge with the smaller vertex pair, so both faces of an edge agree.
+ * The length is taken through the edge's surface midpoint: a surface that
+ * crosses itself can bring an edge's ends together while the surface
+ * between them bulges, and the straight length would never pick it. */
+static int largest(const tg_wmesh *w, edge_map *em, uint32_t f, int by_length)
+{
+    const uint32_t *v = &w->tri[3 * (size_t)f];
+    double ms[3];
+    int metric = !by_length && metric_sizes(w, em, f, ms);
     int best = 0;
     double bl = -1;
     uint32_t blo = 0, bhi = 0;
     for (int k = 0; k < 3; k++) {
         uint32_t a = v[k], b = v[(k + 1) % 3], lo = a < b ? a : b, hi = a < b ? b : a;
-        double l = measured_edge(w, em, f, k)->len;
+        const edge_rec *r = measured_edge(w, em, f, k);
+        double l = r->len;
+        if (!by_length)
+            l = fmax(fmax(edge_err(r), em->floor * l * l / 8), metric ? ms[k] : 0);
         if (l > bl || (l == bl && (lo < blo || (lo == blo && hi < bhi)))) {
             bl = l, best = k, blo = lo, bhi = hi;
         }
     }
     return best;
+}
+
+/* Faces at a singular point stay isotropic: a fan of long faces there
+ * would bring the shell's mesh-dependent limit down (7 times on the
+ * cone's apex). */
+static int longest(const tg_wmesh *w, edge_map *em, uint32_t f)
+{
+    const uint32_t *v = &w->tri[3 * (size_t)f];
+    int at_singular = w->rough[v[0]] || w->rough[v[1]] || w->rough[v[2]];
+    return largest(w, em, f, em->by_length || at_singular);
 }
 
 /* Splits face f at the midpoint m (vertex vm, at cm in f's frame) of its
@@ -588,6 +763,11 @@ static int bisect(tg_wmesh *w, edge_map *em, uint32_t f0, face_list *q)
     for (int round = 0; round < 4096; round++) {
         uint32_t f = f0;
         int k = longest(w, em, f);
+        /* a face whose largest edge is within the tolerance is off in its
+         * interior (or along an edge that crosses its chord at the middle):
+         * halve its longest */
+        if (edge_err(measured_edge(w, em, f, k)) <= em->tol)
+            k = largest(w, em, f, 1);
         for (int step = 0; step < 4096; step++) {
             uint32_t a = w->tri[3 * (size_t)f + k], b = w->tri[3 * (size_t)f + (k + 1) % 3];
             uint32_t g = edge_other(em, a, b, f);
@@ -822,6 +1002,9 @@ static int refine_flips(tg_wmesh *w, edge_map *em, face_list *q, double tol)
     normal_cache nc = {NULL, NULL, 0};
     int rc = 0;
     needed_offsets(w, em, &plus, &minus);
+    /* a face that turns over is too long across the bend, whichever way
+     * its error points: halve longest edges */
+    em->by_length = 1;
     uint32_t budget = w->nf < w->max_faces / 2 ? 2 * w->nf : w->max_faces;
     for (int round = 0; round < FLIP_ROUNDS && w->nf < budget; round++) {
         for (uint32_t f = w->nf; f-- > 0 && !rc;)
@@ -845,9 +1028,19 @@ static int refine_flips(tg_wmesh *w, edge_map *em, face_list *q, double tol)
     return rc;
 }
 
+/* The curvature floor of edge sizes, over the base mesh's diagonal.  Of
+ * 0.25, 0.5, 1, 2 and 8, 0.5 took the fewest triangles on the Moebius strip
+ * (ruled), the pear and the ring cyclide together; lower floors stretch
+ * faces along straight lines so far that the checks near them miss. */
+static const double FLOOR_SHARE = 0.5;
+
 int tg_refine(tg_wmesh *w, double tol)
 {
-    edge_map em = {0, NULL, 0};
+    /* sizing by the chord error's metric where the surface bends more
+     * than a sphere of twice the size (FLOOR_SHARE): flatter directions
+     * get isotropic faces */
+    double diag = tg_box_diagonal(w->pos, w->nv);
+    edge_map em = {0, NULL, 0, tol, diag > 0 ? FLOOR_SHARE / diag : 0, w->isotropic};
     face_list q = {NULL, 0, 0};
     int rc = -1;
     if (build_edges(w, &em))

@@ -25,6 +25,12 @@ typedef struct {
     tg_dpt *vpt;            /* canonical point of each vertex */
     double *pos;            /* 3 per vertex */
     uint8_t *coll;          /* on a collapsed row */
+    uint8_t *rough;         /* on a collapsed row or without a normal (a
+                               singular point): the chord error of a face
+                               there is the whole distance, not the normal
+                               part */
+    uint8_t rough_row[2];   /* the collapsed row u0 = 0, u0 = n0 is a singular
+                               point */
     tg_vhash *vh;           /* canonical point -> vertex */
     uint32_t *gridv;        /* grid domains: vertex of integer point (i, j), or
                                UINT32_MAX; the hash serves the others */
@@ -38,6 +44,7 @@ typedef struct {
     uint32_t max_faces;
     int uv_exact;           /* error: the whole distance to the surface point of
                                the same parameters (tg_mesh_options) */
+    int isotropic;          /* split longest edges only (tg_mesh_options) */
 } tg_wmesh;
 
 /* The three corner points of face f. */

@@ -69,7 +69,7 @@ static int check_size(const tg_surface *s, const tg_solid_options *o, tg_diag *d
 /* A mesh of s with chord error err (paper units), scaled. */
 static tg_mesh *source_mesh(const tg_surface *s, double scale, double err, tg_diag *d)
 {
-    tg_mesh_options mo = {.tolerance_abs = err};
+    tg_mesh_options mo = {.tolerance_abs = err, .isotropic = 1};
     tg_mesh *m = tg_mesh_build(s, &mo, d);
     for (size_t i = 0; m && i < 3 * (size_t)m->nverts; i++)
         m->pos[i] *= scale;

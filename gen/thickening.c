@@ -560,7 +560,7 @@ static int distance_grid(const tg_surface *s, size_t target, grid *g, tg_diag *d
                          "diagonals) from %g to %g", tg_surface_name(s), MIN_SIZE, MAX_SIZE);
     if (rc)
         return -1;
-    tg_mesh_options fine = {.tolerance_abs = MESH_ERROR_PER_CELL * g->cell};
+    tg_mesh_options fine = {.tolerance_abs = MESH_ERROR_PER_CELL * g->cell, .isotropic = 1};
     if (!(m = tg_mesh_build(s, &fine, d)))
         return -1;
     seed(g, m);

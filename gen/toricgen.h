@@ -220,12 +220,21 @@ enum { TG_MAX_RES = 2048 };   /* grid segments per parameter */
  *     parameters, not only the part along the normal, so that a texture
  *     mapped by uv (iso-parameter lines) lands where it belongs: 1.2 to 2
  *     times the triangles, 15 times on a flat plane.  `toricgen scene`
- *     sets it. */
+ *     sets it.
+ *   isotropic: the adaptive mesh splits its faces on their longest edges
+ *     only, so they stay about as wide as long.  By default a face is split
+ *     on the edge that is largest in the metric of the chord error, which
+ *     makes faces long where the surface is straight and short across its
+ *     bends (0.4 to 0.9 times the triangles); offsets and distance fields,
+ *     which look at the mesh from off the surface, set it.  An isotropic
+ *     mesh also measures its error next to singular points by the normal
+ *     part alone, as everywhere else. */
 typedef struct {
     int res[2];
     double tolerance;
     double tolerance_abs;
     int uv_exact;
+    int isotropic;
     int spacing;            /* uniform grids: TG_SPACING_ARC (0) or TG_SPACING_PARAM;
                                PARAM is refused for adaptive meshes and for the
                                standard structure's polygon domain, whose rings

@@ -110,8 +110,9 @@ solid_case() {
     printf 'use <%s/lib/%s.scad>\ntoric_%s(scale = %s, thickness = %s);\n' "$PWD" "$n" "$n" "$S" "$H" >"$dir/a.scad"
     openscad_ok "openscad-$id" "$dir/a.scad" "$dir/a.stl" || return
     local vol_scad vol_tg
-    vol_scad=$(admesh_ok "admesh-$id" "$dir/a.stl" "$parts") || return
+    admesh_ok "admesh-$id" "$dir/a.stl" "$parts" >/dev/null || return
     pass "openscad-admesh-$id"
+    vol_scad=$(stl_volume "$dir/a.stl")
 
     # the generator's own view of the same solid
     $SC shell "scenes/$n.toric" "$S" "$H" >"$dir/shell" 2>&1
@@ -126,14 +127,14 @@ solid_case() {
     if grep '^shell[0-9]' "$dir/shell" | grep -vqE "euler $((euler / parts)) closed 1 orientable 1 oriented 1 manifold 1"; then
         ok=0; why="$why a shell is not closed/orientable with euler $((euler / parts)): $(grep '^shell' "$dir/shell" | tr '\n' ';')"
     fi
-    # openscad's ASCII STL keeps 6 digits and admesh sums in float: thin
-    # hollow shells lose a few 1e-4 of their volume to rounding
+    # openscad's ASCII STL keeps 6 digits: thin hollow shells lose up to a
+    # few 1e-4 of their volume to the rounding
     rel_ok "$(key volume "$dir/shell")" "$vol_scad" 1e-3 || { ok=0; why="$why own volume $(key volume "$dir/shell") vs openscad $vol_scad;"; }
     [ $ok = 1 ] && pass "topology-$id" || fail "topology-$id" "$why"
 
     # toricgen stl: the same solid without OpenSCAD
     if $TG stl "scenes/$n.toric" --scale "$S" --thickness "$H" -o "$dir/b.stl" 2>"$dir/b.err" &&
-        vol_tg=$(admesh_ok "stl-$id" "$dir/b.stl" "$parts"); then
+        admesh_ok "stl-$id" "$dir/b.stl" "$parts" >/dev/null && vol_tg=$(stl_volume "$dir/b.stl"); then
         rel_ok "$vol_tg" "$(key volume "$dir/shell")" 1e-3 && pass "stl-$id" ||
             fail "stl-$id" "volume $vol_tg vs $(key volume "$dir/shell")"
     else

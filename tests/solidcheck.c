@@ -718,7 +718,7 @@ int main(int argc, char **argv)
     double ball = argc > 6 ? atof(argv[6]) : -1;     /* < 0: the exact offset */
     tg_diag d = {0};
     tg_job *job = tg_job_from_file(argv[1], NULL, 0, &d);
-    tg_mesh_options mo = {.tolerance_abs = h / 250 / scale};
+    tg_mesh_options mo = {.tolerance_abs = h / 250 / scale, .isotropic = 1};
     if (!job || tg_job_mesh(job, &mo, &d)) {
         fprintf(stderr, "%s\n", d.msg);
         return 1;

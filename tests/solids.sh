@@ -28,6 +28,20 @@ reference_volume() {
     esac
 }
 
+# stl_volume STL: its signed volume summed in double precision (admesh's
+# own sums in float, which loses 1e-3 of a thin hollow shell: two walls of
+# volume V and -V + v give v with an error of some 1e-7 V per facet); the
+# facets are read from an ASCII copy that admesh writes with 9 digits
+stl_volume() {
+    admesh -a "$1.txt" "$1" >/dev/null 2>&1 || return 1
+    awk 'BEGIN { n = 0 }    # a subscript: unset, it would be "" rather than 0
+         $1 == "vertex" { x[n] = $2; y[n] = $3; z[n] = $4; n++ }
+         n == 3 { a = x[0] * (y[1] * z[2] - z[1] * y[2]) - y[0] * (x[1] * z[2] - z[1] * x[2])
+                  v += a + z[0] * (x[1] * y[2] - y[1] * x[2]); n = 0 }
+         END { printf "%.10g\n", v / 6 }' "$1.txt"
+    rm -f "$1.txt"
+}
+
 # admesh_val LABEL FILE: the number after "LABEL :" in admesh output
 admesh_val() { sed -n "s/^$1 *: *\([-0-9.]*\).*/\1/p" "$2" | head -1 | awk '{print $1}'; }
 # admesh_ok NAME STL PARTS: admesh finds a clean closed solid of PARTS parts

@@ -860,6 +860,49 @@ TEST(rim_walls_are_fans_and_diamonds)
     tg_job_free(job);
 }
 
+/* The cone's adaptive mesh at tolerance 1e-4 of its size, by default and
+ * isotropic: the number of its triangles, and their largest distance to the
+ * exact cone x^2 + y^2 = (1 - z)^2 (apex (0,0,1), base the unit circle in
+ * z = 0, so the box's diagonal is sqrt(9)), at each triangle's barycentric
+ * lattice of step 1/6, over that diagonal. */
+static uint32_t cone_mesh(int isotropic, double *worst)
+{
+    tg_diag d = {0};
+    tg_mesh_options mo = {.tolerance = 1e-4, .isotropic = isotropic};
+    tg_job *job = tg_job_from_file("scenes/cone.toric", NULL, 0, &d);
+    if (!job || tg_job_mesh(job, &mo, &d)) {
+        tg_job_free(job);
+        return 0;
+    }
+    const tg_mesh *m = tg_job_get_mesh(job);
+    *worst = 0;
+    for (uint32_t f = 0; f < m->nfaces; f++)
+        for (int i = 0; i <= 6; i++)
+            for (int j = 0; i + j <= 6; j++) {
+                double b[3] = {i / 6.0, j / 6.0, (6 - i - j) / 6.0}, p[3] = {0, 0, 0};
+                for (int k = 0; k < 3; k++)
+                    for (int c = 0; c < 3; c++)
+                        p[c] += b[k] * m->pos[3 * (size_t)m->tri[3 * (size_t)f + k] + c];
+                double dist = fabs(hypot(p[0], p[1]) - (1 - p[2])) / sqrt(2);
+                *worst = fmax(*worst, dist / 3);
+            }
+    uint32_t n = m->nfaces;
+    tg_job_free(job);
+    return n;
+}
+
+/* Faces long along the cone's straight rulings and short around it: fewer
+ * triangles than an isotropic mesh of the same tolerance, both within it
+ * by the cone's own equation. */
+TEST(adaptive_faces_follow_the_rulings)
+{
+    double worst, worst_iso;
+    uint32_t n = cone_mesh(0, &worst), n_iso = cone_mesh(1, &worst_iso);
+    CHECK(n > 0 && n_iso > 0);
+    CHECK(n < 0.7 * n_iso);
+    CHECK(worst <= 1e-4 && worst_iso <= 1e-4);
+}
+
 /* Exact corner normals point to the same side as their own face, for every
  * catalogue surface: seams, poles, the Moebius core and singular points get
  * the right normal on each corner. */
@@ -996,7 +1039,8 @@ int main(int argc, char **argv)
         T(pieces_are_closed_slabs_with_shared_walls), T(rim_walls_are_fans_and_diamonds),
         T(thickened_sphere_fills_at_its_diameter), T(thickening_balls_change_a_cavity),
         T(crease_split_follows_two_crossing_planes),
-        T(catalogue_normals_agree_with_faces), T(mutated_specs_never_crash),
+        T(adaptive_faces_follow_the_rulings), T(catalogue_normals_agree_with_faces),
+        T(mutated_specs_never_crash),
     };
     const char *pattern = argc > 1 ? argv[1] : "";
     for (size_t i = 0; i < sizeof tests / sizeof *tests; i++) {
