@@ -632,6 +632,24 @@ static int metric_sizes(const tg_wmesh *w, edge_map *em, uint32_t f, double size
     return 1;
 }
 
+/* Whether face f has next to no area in the domain (twice its area under
+ * 1e-3 of its longest edge squared: an aspect ratio of some 1000).  Such a
+ * face, which a fold can make, maps onto a curve of the surface, so its
+ * error does not fall as it is split across: sized by its error it would
+ * be split that way for ever, by length it shrinks below the tolerance. */
+static int flat_in_domain(const tg_wmesh *w, uint32_t f)
+{
+    tg_dpt c[3];
+    tg_wmesh_corners(w, f, c);
+    double e[3][2], l2 = 0;
+    for (int k = 0; k < 3; k++) {
+        e[k][0] = c[(k + 1) % 3].u[0] - c[k].u[0];
+        e[k][1] = c[(k + 1) % 3].u[1] - c[k].u[1];
+        l2 = fmax(l2, e[k][0] * e[k][0] + e[k][1] * e[k][1]);
+    }
+    return !(fabs(e[0][0] * e[1][1] - e[0][1] * e[1][0]) > 1e-3 * l2);
+}
+
 /* Corner k such that edge (k, k+1) is the largest of face f: by length,
  * or by its size in the metric of the chord error (metric_sizes, at least
  * the midpoint's own deviation, and a length on a sphere of curvature
@@ -645,6 +663,7 @@ static int largest(const tg_wmesh *w, edge_map *em, uint32_t f, int by_length)
 {
     const uint32_t *v = &w->tri[3 * (size_t)f];
     double ms[3];
+    by_length = by_length || flat_in_domain(w, f);
     int metric = !by_length && metric_sizes(w, em, f, ms);
     int best = 0;
     double bl = -1;
