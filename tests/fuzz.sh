@@ -34,6 +34,9 @@ known_ids() {
 short_run() {
     local log=$TMP/fuzz_short.log corpus=$TMP/fuzz_corpus art=$TMP/fuzz_artifacts rc
     mkdir -p "$corpus" "$art"
+    # the outer limit only stops a harness that hangs: loading the corpus
+    # under the sanitizers takes some 50 s before the FUZZ_TIME seconds
+    # start, more on a busy machine (-timeout=10 catches one slow input)
     TG_FUZZ_SKIP=$(known_ids) timeout $((FUZZ_TIME + 120)) "$FUZZ" -dict=tests/fuzz.dict -max_len=65536 \
         -timeout=10 -rss_limit_mb=2048 -max_total_time="$FUZZ_TIME" -artifact_prefix="$art/" \
         -print_final_stats=1 "$corpus" build/fuzz/corpus >"$log" 2>&1
