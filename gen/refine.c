@@ -575,9 +575,9 @@ static double det3(const double m[3][3])
  * the face's plane) and |H| is H with its eigenvalues made positive.  An
  * edge of size s has a chord error of about s, except that along an
  * asymptotic direction of a saddle H(e, e) vanishes while |H|(e, e) still
- * counts the twist that the face's interior sees.  Returns 0 where the face
- * or a midpoint is degenerate. */
-static int metric_sizes(const tg_wmesh *w, edge_map *em, uint32_t f, double size[3])
+ * counts the twist that the face's interior sees.  r[k] is edge k's
+ * measured record.  Returns 0 where the face or a midpoint is degenerate. */
+static int metric_sizes(const tg_wmesh *w, uint32_t f, const edge_rec *const r[3], double size[3])
 {
     const uint32_t *v = &w->tri[3 * (size_t)f];
     double e[3][3], n[3], u[3], t[3], m[3][3], g[3], len2e[3];
@@ -597,11 +597,10 @@ static int metric_sizes(const tg_wmesh *w, edge_map *em, uint32_t f, double size
         return 0;
     cross3(n, u, t);
     for (int k = 0; k < 3; k++) {
-        const edge_rec *r = measured_edge(w, em, f, k);
-        if (!isfinite(r->len))
+        if (!isfinite(r[k]->len))
             return 0;
-        double x = dot3(e[k], u), y = dot3(e[k], t);
-        double gap[3] = {r->gap_rel[0] * r->len, r->gap_rel[1] * r->len, r->gap_rel[2] * r->len};
+        double x = dot3(e[k], u), y = dot3(e[k], t), len = r[k]->len;
+        double gap[3] = {r[k]->gap_rel[0] * len, r[k]->gap_rel[1] * len, r[k]->gap_rel[2] * len};
         m[k][0] = x * x, m[k][1] = 2 * x * y, m[k][2] = y * y;
         g[k] = 8 * dot3(gap, n);
         len2e[k] = x * x + y * y;
@@ -662,18 +661,20 @@ static int flat_in_domain(const tg_wmesh *w, uint32_t f)
 static int largest(const tg_wmesh *w, edge_map *em, uint32_t f, int by_length)
 {
     const uint32_t *v = &w->tri[3 * (size_t)f];
+    const edge_rec *r[3];
+    for (int k = 0; k < 3; k++)
+        r[k] = measured_edge(w, em, f, k);
     double ms[3];
     by_length = by_length || flat_in_domain(w, f);
-    int metric = !by_length && metric_sizes(w, em, f, ms);
+    int metric = !by_length && metric_sizes(w, f, r, ms);
     int best = 0;
     double bl = -1;
     uint32_t blo = 0, bhi = 0;
     for (int k = 0; k < 3; k++) {
         uint32_t a = v[k], b = v[(k + 1) % 3], lo = a < b ? a : b, hi = a < b ? b : a;
-        const edge_rec *r = measured_edge(w, em, f, k);
-        double l = r->len;
+        double l = r[k]->len;
         if (!by_length)
-            l = fmax(fmax(edge_err(r), em->floor * l * l / 8), metric ? ms[k] : 0);
+            l = fmax(fmax(edge_err(r[k]), em->floor * l * l / 8), metric ? ms[k] : 0);
         if (l > bl || (l == bl && (lo < blo || (lo == blo && hi < bhi)))) {
             bl = l, best = k, blo = lo, bhi = hi;
         }
@@ -825,9 +826,11 @@ static int build_edges(const tg_wmesh *w, edge_map *em)
  * maximum exceeds the largest of those samples by at most a third. */
 static const double DENSE_FROM = 0.6;
 
-/* A face is split when its error is above tol and it is larger than tol. */
-static int needs_split(const tg_wmesh *w, edge_map *em, uint32_t f, double tol, int dense)
+/* A face is split when its error is above the tolerance and it is larger
+ * than the tolerance. */
+static int needs_split(const tg_wmesh *w, edge_map *em, uint32_t f, int dense)
 {
+    double tol = em->tol;
     const uint32_t *v = &w->tri[3 * (size_t)f];
     double l = fmax(len2(w, v[0], v[1]), fmax(len2(w, v[1], v[2]), len2(w, v[2], v[0])));
     if (!(l > tol * tol))
@@ -838,11 +841,11 @@ static int needs_split(const tg_wmesh *w, edge_map *em, uint32_t f, double tol, 
     return e > DENSE_FROM * tol && face_error_dense(w, em, f) > tol;
 }
 
-static int refine_queue(tg_wmesh *w, edge_map *em, face_list *q, double tol, int dense)
+static int refine_queue(tg_wmesh *w, edge_map *em, face_list *q, int dense)
 {
     while (q->n) {
         uint32_t f = q->f[--q->n];
-        if (f < w->nf && needs_split(w, em, f, tol, dense) && bisect(w, em, f, q))
+        if (f < w->nf && needs_split(w, em, f, dense) && bisect(w, em, f, q))
             return -1;
     }
     return 0;
@@ -1015,8 +1018,9 @@ static void needed_offsets(const tg_wmesh *w, const edge_map *em, double *plus, 
  * 95 % of the exact curvature limit or better; at most FLIP_ROUNDS rounds
  * and a doubling of the face count (near a singular point no mesh gets
  * there: the limit then depends on the mesh, as info says). */
-static int refine_flips(tg_wmesh *w, edge_map *em, face_list *q, double tol)
+static int refine_flips(tg_wmesh *w, edge_map *em, face_list *q)
 {
+    double tol = em->tol;
     double plus, minus;
     normal_cache nc = {NULL, NULL, 0};
     int rc = 0;
@@ -1068,13 +1072,13 @@ int tg_refine(tg_wmesh *w, double tol)
         for (uint32_t f = w->nf; f-- > 0;)
             if (push(&q, f))
                 goto oom;
-        if (refine_queue(w, &em, &q, tol, dense)) {
+        if (refine_queue(w, &em, &q, dense)) {
             if (!w->d->set)
                 goto oom;
             goto out;
         }
     }
-    if (refine_flips(w, &em, &q, tol)) {
+    if (refine_flips(w, &em, &q)) {
         if (!w->d->set)
             goto oom;
         goto out;
