@@ -36,7 +36,7 @@ endif
 # The library, one stage per file (README.md, "Layout"); gen/main.c is the
 # command line.
 LIB_NAMES = bigmem diag out dtoa lex expr spec lattice polygons toric covering infinity degree eval describe \
-            nodes domain refine \
+            nodes domain edgemap refine \
             assemble mesh chord offset \
             adjacency topology shell thickness pieces u64map distfield marching levelsplit decimate crossing solid thickening job stats \
             write_obj write_stl write_info write_scad write_pov write_scene

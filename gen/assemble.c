@@ -173,7 +173,7 @@ static uint32_t *grid_attr(const builder *b, const tg_dpt *c)
 
 /* The attribute of an ordinary corner: one per corner point (in its face's
  * frame), shared by the faces that see the vertex from that side. */
-static uint32_t corner_attr(builder *b, const tg_dpt *c, uint32_t v)
+static uint32_t corner_attr(builder *b, const tg_dpt *c)
 {
     uint32_t *ga = grid_attr(b, c);
     if (ga && *ga != UINT32_MAX)
@@ -184,10 +184,11 @@ static uint32_t corner_attr(builder *b, const tg_dpt *c, uint32_t v)
     double q[2], uv[2], n[3];
     tg_domain_param(b->dm, c, q);
     to_uv(b->s, q, uv);
-    if (tg_wmesh_node(b->w, c) >= 0) {
-        /* a grid node: its vertex has the grid's normal (grids have one
-         * chart, sigma 1) */
-        memcpy(n, &b->m->vnormal[3 * (size_t)v], sizeof n);
+    long node = tg_wmesh_node(b->w, c);
+    if (node >= 0 && b->w->gkind[node] == 1) {
+        /* a grid node in this face's frame: the grid has its normal at
+         * these parameters already (grids have one chart, sigma 1) */
+        memcpy(n, &b->w->gnrm[3 * (size_t)node], sizeof n);
     } else {
         tg_surface_normal_c(b->s, q, c->chart, n);
         for (int k = 0; k < 3; k++)
@@ -228,7 +229,7 @@ static int make_faces(builder *b)
             int src = rev && k ? 3 - k : k;   /* reversed: corners 0, 2, 1 */
             uint32_t v = w->tri[3 * (size_t)f + src];
             uint32_t a = w->coll[v] ? collapsed_attr(b, &c[src], &c[(src + 1) % 3])
-                                    : corner_attr(b, &c[src], v);
+                                    : corner_attr(b, &c[src]);
             if (a == UINT32_MAX)
                 return -1;
             m->tri[3 * (size_t)f + k] = v;
@@ -408,15 +409,6 @@ static void face_outward(const builder *b)
         flip(b->m);
 }
 
-/* The grid's points and normals are in the vertices now: released before
- * the faces, the peak of a mesh's memory. */
-static void release_grid(tg_wmesh *w)
-{
-    tg_big_free(w->gpos);
-    tg_big_free(w->gnrm);
-    w->gpos = w->gnrm = NULL;
-}
-
 tg_mesh *tg_assemble(tg_wmesh *w, tg_diag *d)
 {
     builder b;
@@ -427,11 +419,15 @@ tg_mesh *tg_assemble(tg_wmesh *w, tg_diag *d)
     orient_charts(&b);
     int rc = alloc_mesh(&b);
     if (!rc) {
+        /* what the mesh holds is released from w at once: the faces are
+         * made at the peak of a mesh's memory */
         make_vertices(&b);
-        release_grid(w);
+        tg_wmesh_release_vertices(w);
+        rc = make_faces(&b);
+        tg_wmesh_free(w);
         /* every attribute has a corner until patch_missing_normals replaces
          * some: compaction only then */
-        rc = make_faces(&b) || settle_poles(&b) || patch_missing_normals(&b) ||
+        rc = rc || settle_poles(&b) || patch_missing_normals(&b) ||
              (b.patched && compact_attrs(b.m)) ? -1 : 0;
     }
     tg_big_free(b.hslot);

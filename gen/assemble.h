@@ -9,8 +9,9 @@
 
 #include "refine.h"
 
-/* Returns the mesh, or NULL with d set (no memory).  Releases the grid's
- * points and normals once the vertices hold them (w keeps its topology). */
+/* Returns the mesh, or NULL with d set (no memory).  Consumes w: its
+ * parts are released as the mesh takes them over (w is then as after
+ * tg_wmesh_free, whether or not the mesh could be made). */
 tg_mesh *tg_assemble(tg_wmesh *w, tg_diag *d);
 
 #endif

@@ -280,7 +280,7 @@ tg_mesh *tg_mesh_build(const tg_surface *s, const tg_mesh_options *opt, tg_diag 
             m->res[1] = res[1];
             m->projective = s->at_infinity != 0;
         } else if (m) {
-            double diag = tg_box_diagonal(w.pos, w.nv);
+            double diag = tg_box_diagonal(m->pos, m->nverts);
             m->tolerance = diag > 0 ? tol / diag : 0;
         }
     }

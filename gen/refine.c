@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "diag.h"
+#include "edgemap.h"
 #include "geom.h"
 #include "offset.h"
 
@@ -176,6 +177,19 @@ void tg_wmesh_free(tg_wmesh *w)
     tg_big_free(w->gnrm);
     tg_big_free(w->gkind);
     memset(w, 0, sizeof *w);
+}
+
+void tg_wmesh_release_vertices(tg_wmesh *w)
+{
+    if (w->vh)
+        tg_big_free(w->vh->slot);
+    free(w->vh);
+    tg_big_free(w->vpt);
+    tg_big_free(w->pos);
+    tg_big_free(w->gpos);
+    w->vh = NULL;
+    w->vpt = NULL;
+    w->pos = w->gpos = NULL;
 }
 
 /* The surface point and unit normal at domain point p (n zeroed where there
@@ -352,14 +366,7 @@ static double deviation(const tg_wmesh *w, uint32_t f, const double b[3], int bo
 
 /* ---- edges ---------------------------------------------------------------- */
 
-/* An edge and what its midpoint measured, in 40 bytes: the deviation and
- * the gap are kept over the length, which floats hold at any scale. */
-typedef struct {
-    uint32_t lo, hi, f[2];
-    double len;             /* length of the path end, midpoint, end on the surface */
-    float err_rel;          /* its midpoint's deviation / len, < 0: not measured */
-    float gap_rel[3];       /* (surface midpoint - the chord's) / len */
-} edge_rec;
+typedef tg_edge_rec edge_rec;
 
 /* The deviation at edge r's midpoint (r measured). */
 static double edge_err(const edge_rec *r)
@@ -368,119 +375,34 @@ static double edge_err(const edge_rec *r)
 }
 
 typedef struct {
-    size_t cap;
-    edge_rec *e;            /* lo == UINT32_MAX: empty */
-    size_t n;
+    tg_edge_map m;
     double tol;
     double floor;           /* curvature below which edges are sized by length */
     int by_length;          /* bisect longest edges (isotropic), not by size */
 } edge_map;
 
-/* Where the probe for edge (lo, hi) starts. */
-static size_t edge_home(const edge_map *m, uint32_t lo, uint32_t hi)
-{
-    return tg_mix64(((uint64_t)lo << 32) | hi) & (m->cap - 1);
-}
-
-static size_t edge_slot(const edge_map *m, uint32_t lo, uint32_t hi)
-{
-    size_t i = edge_home(m, lo, hi);
-    while (m->e[i].lo != UINT32_MAX && (m->e[i].lo != lo || m->e[i].hi != hi))
-        i = (i + 1) & (m->cap - 1);
-    return i;
-}
-
-static int edge_map_init(edge_map *m, size_t cap)
-{
-    m->cap = 1024;
-    while (3 * m->cap < 4 * cap)
-        m->cap *= 2;
-    m->n = 0;
-    m->e = tg_big_alloc(m->cap * sizeof *m->e);
-    if (!m->e)
-        return -1;
-    for (size_t i = 0; i < m->cap; i++)
-        m->e[i].lo = UINT32_MAX;
-    return 0;
-}
-
-static int edge_map_grow(edge_map *m)
-{
-    edge_map big;
-    if (edge_map_init(&big, m->cap))
-        return -1;
-    for (size_t i = 0; i < m->cap; i++)
-        if (m->e[i].lo != UINT32_MAX) {
-            size_t j = edge_slot(&big, m->e[i].lo, m->e[i].hi);
-            big.e[j] = m->e[i];
-            big.n++;
-        }
-    tg_big_free(m->e);
-    big.tol = m->tol;
-    big.floor = m->floor;
-    big.by_length = m->by_length;
-    *m = big;
-    return 0;
-}
-
-/* Records that face f uses edge (a, b). */
-static int edge_add(edge_map *m, uint32_t a, uint32_t b, uint32_t f)
-{
-    if (4 * (m->n + 1) > 3 * m->cap && edge_map_grow(m))
-        return -1;
-    uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-    size_t i = edge_slot(m, lo, hi);
-    edge_rec *r = &m->e[i];
-    if (r->lo == UINT32_MAX) {
-        r->lo = lo, r->hi = hi, r->f[0] = f, r->f[1] = UINT32_MAX, r->err_rel = -1;
-        m->n++;
-    } else if (r->f[1] == UINT32_MAX) {
-        r->f[1] = f;
-    }
-    /* a third face on one edge cannot be bisected conformingly; the mesh
-     * builder never makes one */
-    return 0;
-}
-
 /* Replaces face `from` by `to` on edge (a, b). */
-static void edge_swap_face(edge_map *m, uint32_t a, uint32_t b, uint32_t from, uint32_t to)
+static void edge_swap_face(edge_map *em, uint32_t a, uint32_t b, uint32_t from, uint32_t to)
 {
-    uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-    edge_rec *r = &m->e[edge_slot(m, lo, hi)];
-    if (r->f[0] == from)
+    edge_rec *r = tg_edge_find(&em->m, a, b);
+    if (r && r->f[0] == from)
         r->f[0] = to;
-    else if (r->f[1] == from)
+    else if (r && r->f[1] == from)
         r->f[1] = to;
 }
 
 /* The other face on edge (a, b), or UINT32_MAX. */
-static uint32_t edge_other(const edge_map *m, uint32_t a, uint32_t b, uint32_t f)
+static uint32_t edge_other(const edge_map *em, uint32_t a, uint32_t b, uint32_t f)
 {
-    uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-    const edge_rec *r = &m->e[edge_slot(m, lo, hi)];
-    if (r->lo == UINT32_MAX)
+    const edge_rec *r = tg_edge_find(&em->m, a, b);
+    if (!r)
         return UINT32_MAX;
     return r->f[0] == f ? r->f[1] : r->f[0];
 }
 
-static void edge_remove(edge_map *m, uint32_t a, uint32_t b)
+static int edge_add(edge_map *em, uint32_t a, uint32_t b, uint32_t f)
 {
-    /* backward-shift deletion: the entries after the hole that probed past
-     * it move up, so no tombstone stays behind and the map holds only the
-     * edges that exist */
-    uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-    size_t mask = m->cap - 1, i = edge_slot(m, lo, hi);
-    if (m->e[i].lo == UINT32_MAX)
-        return;
-    for (size_t j = (i + 1) & mask; m->e[j].lo != UINT32_MAX; j = (j + 1) & mask) {
-        size_t home = edge_home(m, m->e[j].lo, m->e[j].hi);
-        if (((j - home) & mask) >= ((j - i) & mask)) {
-            m->e[i] = m->e[j];
-            i = j;
-        }
-    }
-    m->e[i].lo = UINT32_MAX;
-    m->n--;
+    return tg_edge_add(&em->m, a, b, f);
 }
 
 /* The edge of face f at corner k lies on the surface's boundary. */
@@ -503,7 +425,7 @@ static float float_up(double x)
 static const edge_rec *measured_edge(const tg_wmesh *w, edge_map *em, uint32_t f, int k)
 {
     uint32_t a = w->tri[3 * (size_t)f + k], b = w->tri[3 * (size_t)f + (k + 1) % 3];
-    edge_rec *r = &em->e[edge_slot(em, a < b ? a : b, a < b ? b : a)];
+    edge_rec *r = tg_edge_find(&em->m, a, b);
     if (r->err_rel < 0) {
         double bc[3] = {0, 0, 0}, x[3], da[3], db[3];
         bc[k] = bc[(k + 1) % 3] = 0.5;
@@ -761,7 +683,7 @@ static int split_edge(tg_wmesh *w, edge_map *em, uint32_t f, int k, face_list *q
     uint32_t vm = tg_wmesh_vertex(w, &cm), child;
     if (vm == UINT32_MAX)
         return -1;
-    edge_remove(em, a, b);
+    tg_edge_remove(&em->m, a, b);
     if (split_face_at(w, em, f, k, vm, &cm, &child) || push(q, f) || push(q, child))
         return -1;
     if (g == UINT32_MAX)
@@ -811,7 +733,7 @@ static int bisect(tg_wmesh *w, edge_map *em, uint32_t f0, face_list *q)
 
 static int build_edges(const tg_wmesh *w, edge_map *em)
 {
-    if (edge_map_init(em, 3 * (size_t)w->nf))
+    if (tg_edge_map_init(&em->m, 3 * (size_t)w->nf / 2 + 1))
         return -1;
     for (uint32_t f = 0; f < w->nf; f++)
         for (int k = 0; k < 3; k++)
@@ -879,9 +801,9 @@ static void curvature_limits(const tg_wmesh *w, double *plus, double *minus)
  * faces: then the normals of the parametrization are one side throughout. */
 static int oriented(const tg_wmesh *w, const edge_map *em)
 {
-    for (size_t i = 0; i < em->cap; i++) {
-        const edge_rec *r = &em->e[i];
-        if (r->lo == UINT32_MAX || r->f[0] == UINT32_MAX || r->f[1] == UINT32_MAX)
+    for (size_t i = 0; i < em->m.n; i++) {
+        const edge_rec *r = &em->m.e[i];
+        if (r->f[0] == UINT32_MAX || r->f[1] == UINT32_MAX)
             continue;
         int k0 = corner_of_edge(w, r->f[0], r->lo, r->hi), k1 = corner_of_edge(w, r->f[1], r->lo, r->hi);
         if (k0 < 0 || k1 < 0 || (w->tri[3 * (size_t)r->f[0] + k0] == w->tri[3 * (size_t)r->f[1] + k1]))
@@ -978,8 +900,8 @@ static int flips_early(const tg_wmesh *w, normal_cache *nc, uint32_t f, double p
 /* Whether some edge has one face. */
 static int has_boundary(const edge_map *em)
 {
-    for (size_t i = 0; i < em->cap; i++)
-        if (em->e[i].lo != UINT32_MAX && em->e[i].f[0] != UINT32_MAX && em->e[i].f[1] == UINT32_MAX)
+    for (size_t i = 0; i < em->m.n; i++)
+        if (em->m.e[i].f[0] != UINT32_MAX && em->m.e[i].f[1] == UINT32_MAX)
             return 1;
     return 0;
 }
@@ -1063,7 +985,7 @@ int tg_refine(tg_wmesh *w, double tol)
      * than a sphere of twice the size (FLOOR_SHARE): flatter directions
      * get isotropic faces */
     double diag = tg_box_diagonal(w->pos, w->nv);
-    edge_map em = {0, NULL, 0, tol, diag > 0 ? FLOOR_SHARE / diag : 0, w->isotropic};
+    edge_map em = {{0}, tol, diag > 0 ? FLOOR_SHARE / diag : 0, w->isotropic};
     face_list q = {NULL, 0, 0};
     int rc = -1;
     if (build_edges(w, &em))
@@ -1088,7 +1010,7 @@ int tg_refine(tg_wmesh *w, double tol)
 oom:
     tg_diag_plain(w->d, "out of memory");
 out:
-    tg_big_free(em.e);
+    tg_edge_map_free(&em.m);
     tg_big_free(q.f);
     return rc;
 }

@@ -61,7 +61,7 @@ static inline void tg_wmesh_corners(const tg_wmesh *w, uint32_t f, tg_dpt c[3])
 static inline long tg_wmesh_node(const tg_wmesh *w, const tg_dpt *p)
 {
     double a = p->u[0], b = p->u[1];
-    if (!w->gpos || a != (double)(long)a || b != (double)(long)b || a < 0 || b < 0 ||
+    if (!w->gkind || a != (double)(long)a || b != (double)(long)b || a < 0 || b < 0 ||
         a > w->dm->n[0] || b > w->dm->n[1])
         return -1;
     return (long)a * (w->dm->n[1] + 1) + (long)b;
@@ -70,7 +70,13 @@ static inline long tg_wmesh_node(const tg_wmesh *w, const tg_dpt *p)
 /* An empty working mesh of dm; on a grid domain every node is evaluated
  * at once (tg_surface_eval_grid).  Returns 0, or -1 (no memory, d set). */
 int tg_wmesh_init(tg_wmesh *w, const tg_domain *dm, uint32_t max_faces, tg_diag *d);
+/* Frees everything and zeroes *w (so freeing twice is harmless). */
 void tg_wmesh_free(tg_wmesh *w);
+/* Frees the vertices' points and positions, the vertex lookup and the
+ * grid's points, which tg_assemble has copied: w keeps its faces, the
+ * vertices' flags and the grid's normals and codes (tg_wmesh_node still
+ * answers), and no vertex can be added any more. */
+void tg_wmesh_release_vertices(tg_wmesh *w);
 
 /* Adds the face with corners c[3] (counter-clockwise in the domain),
  * creating the vertices it needs.  Returns 0, or -1 with d set (a point at
