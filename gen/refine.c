@@ -170,7 +170,9 @@ void tg_wmesh_free(tg_wmesh *w)
     tg_big_free(w->coll);
     tg_big_free(w->rough);
     tg_big_free(w->tri);
-    tg_big_free(w->cu);
+    tg_big_free(w->fcu);
+    tg_big_free(w->xcu);
+    tg_big_free(w->xfree);
     tg_big_free(w->fchart);
     tg_big_free(w->gridv);
     tg_big_free(w->gpos);
@@ -184,11 +186,9 @@ void tg_wmesh_release_vertices(tg_wmesh *w)
     if (w->vh)
         tg_big_free(w->vh->slot);
     free(w->vh);
-    tg_big_free(w->vpt);
     tg_big_free(w->pos);
     tg_big_free(w->gpos);
     w->vh = NULL;
-    w->vpt = NULL;
     w->pos = w->gpos = NULL;
 }
 
@@ -274,16 +274,58 @@ static void settle_collapsed(const tg_wmesh *w, tg_dpt c[3], const uint32_t v[3]
             c[k].u[1] = 0.5 * (c[(k + 1) % 3].u[1] + c[(k + 2) % 3].u[1]);
 }
 
+/* Whether corner c is vertex v's canonical point, to the bit (-0 is not
+ * 0: the corner's own coordinates are what the writers see). */
+static int is_canonical(const tg_wmesh *w, const tg_dpt *c, uint32_t v, int chart)
+{
+    const tg_dpt *p = &w->vpt[v];
+    return p->chart == chart && memcmp(&p->u[0], &c->u[0], sizeof c->u[0]) == 0 &&
+           memcmp(&p->u[1], &c->u[1], sizeof c->u[1]) == 0;
+}
+
+/* A record for a face's own corner coordinates, or UINT32_MAX (no memory). */
+static uint32_t new_record(tg_wmesh *w)
+{
+    if (w->nfree)
+        return w->xfree[--w->nfree];
+    if (w->nx == w->capx) {
+        uint32_t cap = next_cap(w->capx, w->nx + 1);
+        if (resize((void **)&w->xcu, 6 * sizeof *w->xcu, cap) ||
+            resize((void **)&w->xfree, sizeof *w->xfree, cap))
+            return UINT32_MAX;
+        w->capx = cap;
+    }
+    return w->nx++;
+}
+
+/* Sets face f (new, or replaced by one of its halves).  Its corners are
+ * kept only where they are not its vertices' canonical points: a record
+ * of 48 bytes was most of a working mesh's memory. */
 static int set_face(tg_wmesh *w, uint32_t f, const uint32_t v[3], const tg_dpt c[3])
 {
     tg_dpt s[3] = {c[0], c[1], c[2]};
     settle_collapsed(w, s, v);
     memcpy(&w->tri[3 * (size_t)f], v, 3 * sizeof *v);
-    for (int k = 0; k < 3; k++) {
-        w->cu[6 * (size_t)f + 2 * k] = s[k].u[0];
-        w->cu[6 * (size_t)f + 2 * k + 1] = s[k].u[1];
-    }
     w->fchart[f] = (uint8_t)c[0].chart;
+    int own = 0;
+    for (int k = 0; k < 3; k++)
+        own |= !is_canonical(w, &s[k], v[k], c[0].chart);
+    uint32_t x = w->fcu[f];
+    if (!own) {
+        if (x != UINT32_MAX)
+            w->xfree[w->nfree++] = x;
+        w->fcu[f] = UINT32_MAX;
+        return 0;
+    }
+    if (x == UINT32_MAX && (x = new_record(w)) == UINT32_MAX) {
+        tg_diag_plain(w->d, "out of memory");
+        return -1;
+    }
+    w->fcu[f] = x;
+    for (int k = 0; k < 3; k++) {
+        w->xcu[6 * (size_t)x + 2 * k] = s[k].u[0];
+        w->xcu[6 * (size_t)x + 2 * k + 1] = s[k].u[1];
+    }
     return 0;
 }
 
@@ -297,7 +339,7 @@ static int new_face_slot(tg_wmesh *w, uint32_t *f)
     if (w->nf + 1 > w->capf) {
         uint32_t cap = next_cap(w->capf, w->nf + 1);
         if (resize((void **)&w->tri, 3 * sizeof *w->tri, cap) ||
-            resize((void **)&w->cu, 6 * sizeof *w->cu, cap) ||
+            resize((void **)&w->fcu, sizeof *w->fcu, cap) ||
             resize((void **)&w->fchart, 1, cap)) {
             tg_diag_plain(w->d, "out of memory");
             return -1;
@@ -305,6 +347,7 @@ static int new_face_slot(tg_wmesh *w, uint32_t *f)
         w->capf = cap;
     }
     *f = w->nf++;
+    w->fcu[*f] = UINT32_MAX;
     return 0;
 }
 
@@ -628,8 +671,8 @@ static int split_face_at(tg_wmesh *w, edge_map *em, uint32_t f, int k, uint32_t 
         return -1;
     uint32_t va[3] = {v[k], vm, v[k2]}, vb[3] = {vm, v[k1], v[k2]};
     tg_dpt ca[3] = {c[k], *cm, c[k2]}, cb[3] = {*cm, c[k1], c[k2]};
-    set_face(w, f, va, ca);
-    set_face(w, g, vb, cb);
+    if (set_face(w, f, va, ca) || set_face(w, g, vb, cb))
+        return -1;
     edge_swap_face(em, v[k1], v[k2], f, g);
     if (edge_add(em, v[k], vm, f) || edge_add(em, vm, v[k1], g) || edge_add(em, vm, v[k2], f) ||
         edge_add(em, vm, v[k2], g)) {

@@ -38,8 +38,14 @@ typedef struct {
     uint8_t *gkind;         /* ... tg_surface_eval's code there (0: infinity) */
     uint32_t nf, capf;
     uint32_t *tri;          /* 3 vertices per face, counter-clockwise in the domain */
-    double *cu;             /* 6 per face: the corners' domain coordinates in the
-                               face's own frame */
+    uint32_t *fcu;          /* per face: UINT32_MAX when its corners are its
+                               vertices' canonical points (most faces), else
+                               its record in xcu */
+    double *xcu;            /* 6 per record: the corners' domain coordinates
+                               in the face's own frame (across a seam, on a
+                               collapsed row) */
+    uint32_t nx, capx;      /* records in use or free, room for them */
+    uint32_t *xfree, nfree; /* free records (capx room) */
     uint8_t *fchart;        /* the chart of each face */
     uint32_t max_faces;
     int uv_exact;           /* error: the whole distance to the surface point of
@@ -50,9 +56,14 @@ typedef struct {
 /* The three corner points of face f. */
 static inline void tg_wmesh_corners(const tg_wmesh *w, uint32_t f, tg_dpt c[3])
 {
+    uint32_t x = w->fcu[f];
     for (int k = 0; k < 3; k++) {
-        c[k].u[0] = w->cu[6 * (size_t)f + 2 * k];
-        c[k].u[1] = w->cu[6 * (size_t)f + 2 * k + 1];
+        if (x == UINT32_MAX) {
+            c[k] = w->vpt[w->tri[3 * (size_t)f + k]];
+        } else {
+            c[k].u[0] = w->xcu[6 * (size_t)x + 2 * k];
+            c[k].u[1] = w->xcu[6 * (size_t)x + 2 * k + 1];
+        }
         c[k].chart = w->fchart[f];
     }
 }
@@ -72,8 +83,8 @@ static inline long tg_wmesh_node(const tg_wmesh *w, const tg_dpt *p)
 int tg_wmesh_init(tg_wmesh *w, const tg_domain *dm, uint32_t max_faces, tg_diag *d);
 /* Frees everything and zeroes *w (so freeing twice is harmless). */
 void tg_wmesh_free(tg_wmesh *w);
-/* Frees the vertices' points and positions, the vertex lookup and the
- * grid's points, which tg_assemble has copied: w keeps its faces, the
+/* Frees the vertices' positions, the vertex lookup and the grid's points,
+ * which tg_assemble has copied: w keeps its faces and their corners, the
  * vertices' flags and the grid's normals and codes (tg_wmesh_node still
  * answers), and no vertex can be added any more. */
 void tg_wmesh_release_vertices(tg_wmesh *w);
