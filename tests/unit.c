@@ -16,6 +16,7 @@
 #include "crossing.h"
 #include "decimate.h"
 #include "distfield.h"
+#include "edgemap.h"
 #include "expr.h"
 #include "lattice.h"
 #include "levelsplit.h"
@@ -445,6 +446,55 @@ TEST(job_refuses_a_second_mesh)
 /* An octahedron: no collapse within error 0 (every vertex is a corner),
  * and at any error never below the smallest closed manifold it can
  * reach, with every edge still in two faces. */
+/* Random adds and removals, enough to grow the table several times and to
+ * shift long probe runs back, against a plain list of the same edges. */
+TEST(edge_map_matches_a_list)
+{
+    enum { N = 5000, V = 300 };
+    static uint32_t lo[N], hi[N], face[N];
+    size_t n = 0;
+    tg_edge_map m;
+    CHECK(!tg_edge_map_init(&m, 0));
+    uint32_t x = 12345;
+    for (int step = 0; step < 60000; step++) {
+        x = x * 1103515245u + 12345u;
+        uint32_t a = (x >> 8) % V, b = (x >> 20) % V;
+        if (a == b)
+            continue;
+        size_t i = 0;
+        while (i < n && !(lo[i] == (a < b ? a : b) && hi[i] == (a < b ? b : a)))
+            i++;
+        if (((x >> 4) & 3) != 0 && n < N) { /* add, three times in four */
+            CHECK(!tg_edge_add(&m, a, b, (uint32_t)step));
+            if (i == n) {
+                lo[n] = a < b ? a : b, hi[n] = a < b ? b : a, face[n] = (uint32_t)step;
+                n++;
+            }
+        } else {
+            tg_edge_remove(&m, b, a);
+            if (i < n) {
+                n--;
+                lo[i] = lo[n], hi[i] = hi[n], face[i] = face[n];
+            }
+        }
+    }
+    CHECK(m.n == n && m.cap >= 2 * n);
+    for (size_t i = 0; i < n; i++) {
+        const tg_edge_rec *r = tg_edge_find(&m, hi[i], lo[i]);
+        CHECK(r && r->lo == lo[i] && r->hi == hi[i] && r->f[0] == face[i] && r->err_rel < 0);
+    }
+    for (uint32_t a = 0; a < V; a++) /* nothing else is found */
+        for (uint32_t b = a + 1; b < V; b++) {
+            size_t i = 0;
+            while (i < n && !(lo[i] == a && hi[i] == b))
+                i++;
+            CHECK((tg_edge_find(&m, a, b) != NULL) == (i < n));
+        }
+    CHECK(!tg_edge_add(&m, lo[0], hi[0], 7) && tg_edge_find(&m, lo[0], hi[0])->f[1] == 7);
+    tg_edge_map_free(&m);
+    CHECK(m.n == 0 && !m.e && !m.slot);
+}
+
 TEST(decimate_keeps_a_closed_manifold)
 {
     static const double pos[] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
@@ -518,6 +568,11 @@ TEST(empty_input_every_entry_point)
     memset(&d, 0, sizeof d);
     CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "too small"));
     CHECK(tg_decimate(NULL, 0, NULL, 0, 1) == 0);
+    tg_edge_map em;
+    CHECK(!tg_edge_map_init(&em, 0) && !tg_edge_find(&em, 0, 1));
+    tg_edge_remove(&em, 0, 1);
+    tg_edge_map_free(&em);
+    tg_edge_map_free(&em);
     tg_soup none = {0};
     tg_field nofield = {0};
     CHECK(tg_level_split(&none, &nofield, 1, NULL) == 0 && none.nfaces == 0);
@@ -1035,7 +1090,7 @@ int main(int argc, char **argv)
         T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
-        T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold),
+        T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold), T(edge_map_matches_a_list),
         T(pieces_are_closed_slabs_with_shared_walls), T(rim_walls_are_fans_and_diamonds),
         T(thickened_sphere_fills_at_its_diameter), T(thickening_balls_change_a_cavity),
         T(crease_split_follows_two_crossing_planes),
