@@ -33,8 +33,8 @@ stl_triangles() { echo $((($(wc -c <"$1") - 84) / 50)); }
 
 if [[ " $parts " == *" formats "* ]]; then
     echo "Throughput per format: torus, uniform grid, written to a file"
-    printf '%-10s %-6s %9s %8s %8s %8s %8s %11s %11s %9s %7s\n' grid format vertices wall_s user_s \
-        sys_s MB "vert/s" "write v/s" write_MB/s "B/tri"
+    printf '%-10s %-6s %9s %8s %8s %8s %8s %11s %11s %11s %9s %7s\n' grid format vertices wall_s user_s \
+        sys_s MB "vert/s" "write v/s" "write v/cpu" write_MB/s "B/tri"
     for r in $RESS; do
         n=2
         rows=()
@@ -50,7 +50,7 @@ if [[ " $parts " == *" formats "* ]]; then
             # the counts from the OBJ's first line
             [ $f = obj ] && read -r nv nf < <(head -1 "$T/x.obj" |
                 sed -n 's/^# [^:]*: \([0-9]*\) vertices, \([0-9]*\) faces.*/\1 \2/p')
-            [ $f = none ] && base=$T_WALL
+            [ $f = none ] && base=$T_WALL base_user=$T_USER
             bytes=$(cat "$T"/x.* 2>/dev/null | wc -c)
             rm -f "$T"/x.*
             rows+=("$f $T_WALL $T_USER $T_SYS $bytes $T_RSS")
@@ -58,15 +58,18 @@ if [[ " $parts " == *" formats "* ]]; then
         for row in "${rows[@]}"; do
             read -r f w u sy bytes rss <<<"$row"
             awk -v g="$r" -v f="$f" -v nv="$nv" -v nf="$nf" -v w="$w" -v u="$u" -v sy="$sy" \
-                -v b="$bytes" -v rss="$rss" -v base="$base" 'BEGIN {
+                -v b="$bytes" -v rss="$rss" -v base="$base" -v bu="$base_user" 'BEGIN {
                 wr = f != "none" && w > 1.1 * base
-                printf "%-10s %-6s %9d %8s %8s %8s %8s %11.0f %11s %9s %7.0f\n", g,
+                wu = f != "none" && u > 1.1 * bu
+                printf "%-10s %-6s %9d %8s %8s %8s %8s %11.0f %11s %11s %9s %7.0f\n", g,
                     f == "none" ? "(none)" : f, nv, w, u, sy, f == "none" ? "-" : sprintf("%.0f", b / 1e6),
                     nv / w, wr ? sprintf("%.0f", nv / (w - base)) : "-",
+                    wu ? sprintf("%.0f", nv / (u - bu)) : "-",
                     wr ? sprintf("%.0f", b / 1e6 / (w - base)) : "-", rss * 1024 / nf }'
         done
     done
-    echo "(none): the mesh written as STL to /dev/null; write v/s and MB/s are over the time beyond it"
+    echo "(none): the mesh written as STL to /dev/null; write v/s and MB/s are over the wall time beyond it,"
+    echo "write v/cpu over the user CPU time beyond it (one core's work, without the kernel's file writes)"
     echo "(-: within 10% of it, below what one run resolves)"
     echo
 fi
