@@ -34,6 +34,7 @@ typedef struct {
     uint32_t *where;        /* per vertex: its place in heap, or UINT32_MAX */
     uint32_t *heap, nheap;
     double maxcost;
+    const uint8_t *fixed;   /* per vertex, or NULL: in no collapse */
 } dec;
 
 static void plane_quadric(const double a[3], const double b[3], const double c[3], quadric *q)
@@ -217,7 +218,11 @@ static uint32_t best_collapse(const dec *s, uint32_t v, double *cost)
     double c[MAX_FAN];
     uint32_t w[MAX_FAN];
     *cost = INFINITY;
+    if (s->fixed && s->fixed[v])
+        return UINT32_MAX;
     for (uint32_t i = 0; n <= MAX_FAN && i < n; i++) {
+        if (s->fixed && s->fixed[nb[i]])
+            continue;
         double ci = cost_of(s, v, nb[i]);
         if (!(ci <= s->maxcost))
             continue;
@@ -320,10 +325,10 @@ static void teardown(dec *s, uint32_t nverts)
 }
 
 uint32_t tg_decimate(const double *pos, uint32_t nverts, uint32_t *tri, uint32_t nfaces,
-                     double maxerr)
+                     double maxerr, const uint8_t *fixed)
 {
     uint32_t *work = malloc(3 * (size_t)(nfaces ? nfaces : 1) * sizeof *work);
-    dec s = {.pos = pos, .tri = work, .maxcost = maxerr * maxerr};
+    dec s = {.pos = pos, .tri = work, .maxcost = maxerr * maxerr, .fixed = fixed};
     int rc = work ? 0 : -1;
     if (work && nfaces)
         memcpy(work, tri, 3 * (size_t)nfaces * sizeof *work);

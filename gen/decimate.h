@@ -16,8 +16,11 @@
 
 /* tri (3 per face, nfaces faces, a closed oriented 2-manifold on pos) is
  * rewritten in place; returns the number of faces left, in their input
- * order, or UINT32_MAX when memory runs out (tri untouched). */
+ * order, or UINT32_MAX when memory runs out (tri untouched).  fixed
+ * (nverts entries, or NULL for none): vertices that take part in no
+ * collapse, neither removed nor receiving one, so a face whose three
+ * vertices are fixed is left as it is. */
 uint32_t tg_decimate(const double *pos, uint32_t nverts, uint32_t *tri, uint32_t nfaces,
-                     double maxerr);
+                     double maxerr, const uint8_t *fixed);
 
 #endif

@@ -30,6 +30,11 @@ enum { CELLS_PER_THICKNESS = 5 };
  * AVOID_CELLS grid cells around them, at most MAX_AVOID places). */
 enum { SPLIT_TRIES = 3, MAX_AVOID = 4096, AVOID_CELLS = 1 };
 
+/* Decimations tried again when the one before made faces cross, each with
+ * the vertices near the crossing faces fixed (within 2, 4, 8 grid cells
+ * of their bounding boxes), for at most MAX_FIX_FACES crossing faces. */
+enum { FIX_ROUNDS = 3, MAX_FIX_FACES = 256 };
+
 /* The largest size (bounding-box diagonal) per thickness: the marching
  * triangles grow as (size / thickness)^2, some 300 k at 25 and past
  * TG_MAX_FACES beyond about 200, which the fine mesh and the grid would
@@ -131,19 +136,20 @@ static tg_mesh *soup_mesh(const tg_soup *sp, const uint32_t *keep, uint32_t nkee
     return m;
 }
 
-/* The faces of sp decimated within err (scaled units), as a mesh of the
- * vertices they use; NULL when memory runs out. */
-static tg_mesh *decimated(const tg_soup *sp, double err)
+/* The faces of sp decimated within err (scaled units), the vertices with
+ * fixed[v] (NULL: none) in no collapse, as a mesh of the vertices they
+ * use; *kept (free it) the faces' vertices in sp, 3 per face of the mesh.
+ * NULL when memory runs out. */
+static tg_mesh *decimated(const tg_soup *sp, double err, const uint8_t *fixed, uint32_t **kept)
 {
     uint32_t *keep = malloc(3 * ((size_t)sp->nfaces + 1) * sizeof *keep);
+    *kept = keep;
     if (!keep)
         return NULL;
     if (sp->nfaces)
         memcpy(keep, sp->tri, 3 * (size_t)sp->nfaces * sizeof *keep);
-    uint32_t n = tg_decimate(sp->pos, sp->nverts, keep, sp->nfaces, err);
-    tg_mesh *m = n == UINT32_MAX ? NULL : soup_mesh(sp, keep, n);
-    free(keep);
-    return m;
+    uint32_t n = tg_decimate(sp->pos, sp->nverts, keep, sp->nfaces, err, fixed);
+    return n == UINT32_MAX ? NULL : soup_mesh(sp, keep, n);
 }
 
 /* Crossing faces of m with its points as STL writes them (float32, whose
@@ -160,6 +166,47 @@ static uint64_t crossings_as_written(const tg_mesh *m, double cell, uint8_t *mar
     uint64_t n = tg_mark_crossings(p, m->tri, m->nfaces, cell, mark ? 0 : 1, mark);
     free(p);
     return n;
+}
+
+/* Fixes the vertices of sp within reach of the bounding box of a face of
+ * out that crosses another (out's faces are kept's, in order; *fixed,
+ * allocated at the first call, has nverts entries).  Returns 0, or -1
+ * when memory runs out or more than MAX_FIX_FACES faces cross. */
+static int fix_near_crossings(const tg_soup *sp, const tg_mesh *out, const uint32_t *kept,
+                              double h, double reach, uint8_t **fixed)
+{
+    uint8_t *mark = calloc((size_t)out->nfaces + 1, 1);
+    double (*box)[6] = malloc(MAX_FIX_FACES * sizeof *box);
+    if (!*fixed)
+        *fixed = calloc((size_t)sp->nverts + 1, 1);
+    uint32_t nbox = 0;
+    int rc = !mark || !box || !*fixed || crossings_as_written(out, h, mark) == UINT64_MAX ? -1 : 0;
+    for (uint32_t f = 0; !rc && f < out->nfaces; f++) {
+        if (!mark[f])
+            continue;
+        if (nbox == MAX_FIX_FACES) {
+            rc = -1;
+            break;
+        }
+        double *b = box[nbox++];
+        for (int i = 0; i < 3; i++)
+            b[i] = HUGE_VAL, b[3 + i] = -HUGE_VAL;
+        for (int k = 0; k < 3; k++)
+            for (int i = 0; i < 3; i++) {
+                double x = sp->pos[3 * (size_t)kept[3 * (size_t)f + k] + i];
+                b[i] = fmin(b[i], x - reach);
+                b[3 + i] = fmax(b[3 + i], x + reach);
+            }
+    }
+    for (uint32_t v = 0; !rc && v < sp->nverts; v++)
+        for (uint32_t j = 0; j < nbox && !(*fixed)[v]; j++) {
+            const double *x = &sp->pos[3 * (size_t)v], *b = box[j];
+            (*fixed)[v] = x[0] >= b[0] && x[1] >= b[1] && x[2] >= b[2] && x[0] <= b[3] &&
+                          x[1] <= b[4] && x[2] <= b[5];
+        }
+    free(mark);
+    free(box);
+    return rc;
 }
 
 /* Drops the shells of sp that enclose less than min_vol (either sign):
@@ -256,13 +303,29 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
     }
     raw.triangles_sampled = soup->nfaces;
     *st = raw;
-    tg_mesh *out = decimated(soup, err);
-    if (out && check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler &&
-        crossings_as_written(out, h, NULL) == 0) {
-        tg_mesh_free(whole);
-        return out;
+    /* a collapse that brings a face through a nearby sheet is avoided by
+     * decimating again with the vertices around such faces fixed */
+    uint8_t *fixed = NULL;
+    uint32_t *kept = NULL;
+    tg_mesh *out = decimated(soup, err, NULL, &kept);
+    for (int round = 0; out; round++) {
+        int same = check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler;
+        if (same && crossings_as_written(out, h, NULL) == 0) {
+            free(kept);
+            free(fixed);
+            tg_mesh_free(whole);
+            return out;
+        }
+        if (!same || round == FIX_ROUNDS ||
+            fix_near_crossings(soup, out, kept, h, (2 << round) * g, &fixed))
+            break;
+        tg_mesh_free(out);
+        free(kept);
+        out = decimated(soup, err, fixed, &kept);
     }
     tg_mesh_free(out);
+    free(kept);
+    free(fixed);
     *st = raw;
     if (trusted)
         return whole;

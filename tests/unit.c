@@ -502,8 +502,8 @@ TEST(decimate_keeps_a_closed_manifold)
                                    2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
     uint32_t tri[24];
     memcpy(tri, oct, sizeof tri);
-    CHECK(tg_decimate(pos, 6, tri, 8, 0) == 8 && !memcmp(tri, oct, sizeof tri));
-    uint32_t n = tg_decimate(pos, 6, tri, 8, 100);
+    CHECK(tg_decimate(pos, 6, tri, 8, 0, NULL) == 8 && !memcmp(tri, oct, sizeof tri));
+    uint32_t n = tg_decimate(pos, 6, tri, 8, 100, NULL);
     CHECK(n >= 4 && n <= 8);
     tg_mesh *m = tg_mesh_new(6, 0, n);
     memcpy(m->pos, pos, sizeof pos);
@@ -514,6 +514,26 @@ TEST(decimate_keeps_a_closed_manifold)
           t.euler - (long)t.unused_vertices == 2);
     tg_adjacency_free(a);
     tg_mesh_free(m);
+}
+
+/* A face whose vertices are all fixed survives any error bound; with every
+ * vertex fixed nothing changes. */
+TEST(decimate_leaves_fixed_faces)
+{
+    static const double pos[] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+    static const uint32_t oct[] = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4,
+                                   2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    uint8_t all[6] = {1, 1, 1, 1, 1, 1}, some[6] = {1, 0, 1, 0, 1, 0};
+    uint32_t tri[24];
+    memcpy(tri, oct, sizeof tri);
+    CHECK(tg_decimate(pos, 6, tri, 8, 100, all) == 8 && !memcmp(tri, oct, sizeof tri));
+    uint32_t n = tg_decimate(pos, 6, tri, 8, 100, some), kept = 0;
+    CHECK(n >= 4 && n < 8);
+    for (uint32_t f = 0; f < n; f++)
+        for (int r = 0; r < 3; r++)
+            kept += tri[3 * f + r] == 0 && tri[3 * f + (r + 1) % 3] == 2 &&
+                    tri[3 * f + (r + 2) % 3] == 4;
+    CHECK(kept == 1);
 }
 
 TEST(empty_input_every_entry_point)
@@ -567,7 +587,7 @@ TEST(empty_input_every_entry_point)
     so = (tg_solid_options){.thickness = 1e-9, .scale = 1};
     memset(&d, 0, sizeof d);
     CHECK(!tg_solid_build(s, &so, NULL, &d) && d.set && strstr(d.msg, "too small"));
-    CHECK(tg_decimate(NULL, 0, NULL, 0, 1) == 0);
+    CHECK(tg_decimate(NULL, 0, NULL, 0, 1, NULL) == 0);
     tg_edge_map em;
     CHECK(!tg_edge_map_init(&em, 0) && !tg_edge_find(&em, 0, 1));
     tg_edge_remove(&em, 0, 1);
@@ -1090,7 +1110,7 @@ int main(int argc, char **argv)
         T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
-        T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold), T(edge_map_matches_a_list),
+        T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold), T(edge_map_matches_a_list), T(decimate_leaves_fixed_faces),
         T(pieces_are_closed_slabs_with_shared_walls), T(rim_walls_are_fans_and_diamonds),
         T(thickened_sphere_fills_at_its_diameter), T(thickening_balls_change_a_cavity),
         T(crease_split_follows_two_crossing_planes),
