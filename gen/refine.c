@@ -785,11 +785,6 @@ static int build_edges(const tg_wmesh *w, edge_map *em)
     return 0;
 }
 
-/* Where the sampled error (edge midpoints, centroid) is below this share
- * of the tolerance the dense measurement is not needed: for a smooth
- * surface the deviation over a small face is nearly quadratic, whose
- * maximum exceeds the largest of those samples by at most a third. */
-static const double DENSE_FROM = 0.6;
 
 /* A face is split when its error is above the tolerance and it is larger
  * than the tolerance. */
@@ -800,10 +795,12 @@ static int needs_split(const tg_wmesh *w, edge_map *em, uint32_t f, int dense)
     double l = fmax(len2(w, v[0], v[1]), fmax(len2(w, v[1], v[2]), len2(w, v[2], v[0])));
     if (!(l > tol * tol))
         return 0;
-    double e = face_error(w, em, f);
-    if (!dense || e > tol)
-        return e > tol;
-    return e > DENSE_FROM * tol && face_error_dense(w, em, f) > tol;
+    /* the dense sample for every face, not only for those whose sparse
+     * one is near the tolerance: where the surface bends sharply inside
+     * a face (near a pinch of the parametrization) the deviation is far
+     * from quadratic, and the midpoints missed up to 4.5 times the
+     * tolerance on 12 of 38 random specs */
+    return face_error(w, em, f) > tol || (dense && face_error_dense(w, em, f) > tol);
 }
 
 static int refine_queue(tg_wmesh *w, edge_map *em, face_list *q, int dense)

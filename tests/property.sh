@@ -34,6 +34,12 @@
 #                       corner with Vol2(Theta) > 1 the patch is flat to
 #                       high order: distinct points within 1e-9)
 #   covering            where info prints `covering:`, it is 1
+#   meets_tolerance     the adaptive mesh at --tolerance 1e-3 is within it:
+#                       info's max_chord_error (gen/chord.c, a separate pass
+#                       over the finished mesh, 21 points per face) is at
+#                       most its tolerance:.  The refinement stops on its own
+#                       samples; where those miss a sharp bend inside a face
+#                       this fails (13 of 40 random specs did, up to 4.5x)
 # Every spec in tests/property_failures/ (minimal failing specs found by
 # this test, each with its "# expect:" line) is checked the same way as its
 # own test, property_regression_NAME.
@@ -278,6 +284,21 @@ check_covering() {
     fi
 }
 
+# check_tolerance RESULT DIR SPEC: the adaptive mesh within its tolerance
+check_tolerance() {
+    local res=$1 d=$2 spec=$3
+    "$TG" info "$spec" --tolerance 1e-3 >"$d/infotol.txt" 2>"$d/infotol.err"
+    load_info "$d/infotol.txt"
+    local t=${INFO[tolerance]-} e=${INFO[max_chord_error]-}
+    if [ -z "$t" ] || [ -z "$e" ]; then
+        note "$res" meets_tolerance skip "no adaptive mesh: $(head -c 100 "$d/infotol.err")"
+    elif awk -v t="$t" -v e="$e" 'BEGIN { exit !(e <= t * (1 + 1e-12)) }'; then
+        note "$res" meets_tolerance ok
+    else
+        note "$res" meets_tolerance fail "max_chord_error $e over tolerance $t"
+    fi
+}
+
 # check_spec SPEC RESULT SAN: every property of one spec into RESULT
 check_spec() {
     local spec=$1 res=$2 san=$3 d
@@ -297,6 +318,7 @@ check_spec() {
     check_area "$res" "$d" "$spec"
     check_duplicates "$res" "$d"
     check_covering "$res" "$d"
+    check_tolerance "$res" "$d" "$spec"
     rm -rf "$d"
 }
 
@@ -360,7 +382,7 @@ run_all() {
     bg_wait
 }
 
-props="never_crashes san_never_crashes valid_specs_accepted deterministic euler area_second_order no_duplicate_vertices covering"
+props="never_crashes san_never_crashes valid_specs_accepted deterministic euler area_second_order no_duplicate_vertices covering meets_tolerance"
 wanted=""
 for p in randspec $props; do want "property_$p" && wanted=1; done
 mkdir -p "$PROP_DIR/specs"
