@@ -159,28 +159,6 @@ oom:
     return -1;
 }
 
-
-void tg_wmesh_free(tg_wmesh *w)
-{
-    if (w->vh)
-        tg_big_free(w->vh->slot);
-    free(w->vh);
-    tg_big_free(w->vpt);
-    tg_big_free(w->pos);
-    tg_big_free(w->coll);
-    tg_big_free(w->rough);
-    tg_big_free(w->tri);
-    tg_big_free(w->fcu);
-    tg_big_free(w->xcu);
-    tg_big_free(w->xfree);
-    tg_big_free(w->fchart);
-    tg_big_free(w->gridv);
-    tg_big_free(w->gpos);
-    tg_big_free(w->gnrm);
-    tg_big_free(w->gkind);
-    memset(w, 0, sizeof *w);
-}
-
 void tg_wmesh_release_vertices(tg_wmesh *w)
 {
     if (w->vh)
@@ -190,6 +168,23 @@ void tg_wmesh_release_vertices(tg_wmesh *w)
     tg_big_free(w->gpos);
     w->vh = NULL;
     w->pos = w->gpos = NULL;
+}
+
+void tg_wmesh_free(tg_wmesh *w)
+{
+    tg_wmesh_release_vertices(w);
+    tg_big_free(w->vpt);
+    tg_big_free(w->coll);
+    tg_big_free(w->rough);
+    tg_big_free(w->tri);
+    tg_big_free(w->fcu);
+    tg_big_free(w->xcu);
+    tg_big_free(w->xfree);
+    tg_big_free(w->fchart);
+    tg_big_free(w->gridv);
+    tg_big_free(w->gnrm);
+    tg_big_free(w->gkind);
+    memset(w, 0, sizeof *w);
 }
 
 /* The surface point and unit normal at domain point p (n zeroed where there
