@@ -29,7 +29,9 @@
 #                         max_dev below (3 % and 12 %)
 #   offset-cgal-NAME      at 7 %: OpenSCAD 2021.01 imports it into a
 #                         difference() with a cube (CGAL), no warning, and
-#                         admesh accepts the result
+#                         admesh accepts the result; not for the sphere and
+#                         the torus (smooth: the openscad group cuts their
+#                         own shells with CGAL)
 #   offset-scad-NAME      cross-cap and 2-horn cyclide: the OpenSCAD library of
 #                         the offset solid (scad --solid offset) renders in a
 #                         difference() like the STL's cut
@@ -202,9 +204,12 @@ for s in $RANDOM_SPECS; do
     random_spec "$s" >"$TMP/$(basename "$s").out" 2>&1 &
     while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
 done
+# the CGAL cut for the surfaces that have no other solid (not the smooth
+# sphere and torus, whose own shells the openscad group cuts with CGAL)
 for s in $OFFSET_SURFACES; do
-    { one_surface "$s"; [ -f "$TMP/$(basename "$s")-7.stl" ] && cgal_cut "offset-cgal-$(basename "$s")" "$TMP/$(basename "$s")-7.stl" "$TMP/$(basename "$s")-cut"; } \
-        >"$TMP/$(basename "$s").out" 2>&1 &
+    n=$(basename "$s")
+    { one_surface "$s"; case $n in sphere|torus) ;; *) [ -f "$TMP/$n-7.stl" ] && cgal_cut "offset-cgal-$n" "$TMP/$n-7.stl" "$TMP/$n-cut" ;; esac; } \
+        >"$TMP/$n.out" 2>&1 &
     while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
 done
 wait
