@@ -39,7 +39,7 @@
 #                       over the finished mesh, 21 points per face) is at
 #                       most its tolerance:.  The refinement stops on its own
 #                       samples; where those miss a sharp bend inside a face
-#                       this fails (13 of 40 random specs did, up to 4.5x)
+#                       this fails (13 of 40 random specs did at 1e-3)
 # Every spec in tests/property_failures/ (minimal failing specs found by
 # this test, each with its "# expect:" line) is checked the same way as its
 # own test, property_regression_NAME.
