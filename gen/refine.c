@@ -497,6 +497,9 @@ static double face_error(const tg_wmesh *w, edge_map *em, uint32_t f)
 static double face_error_dense(const tg_wmesh *w, const edge_map *em, uint32_t f)
 {
     double e = 0;
+    int boundary[3]; /* looked up once per edge, not per lattice point */
+    for (int c = 0; c < 3; c++)
+        boundary[c] = on_boundary(em, w, f, c);
     for (int i = 0; i <= 5; i++)
         for (int j = 0; i + j <= 5; j++) {
             int k = 5 - i - j;
@@ -506,7 +509,7 @@ static double face_error_dense(const tg_wmesh *w, const edge_map *em, uint32_t f
              * weight of corner c+2 is zero */
             int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
             double b[3] = {i / 5.0, j / 5.0, k / 5.0};
-            e = fmax(e, deviation(w, f, b, edge >= 0 && on_boundary(em, w, f, edge) ? edge : -1));
+            e = fmax(e, deviation(w, f, b, edge >= 0 && boundary[edge] ? edge : -1));
         }
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
     return fmax(e, deviation(w, f, c, -1));
