@@ -334,15 +334,22 @@ void tg_surface_point_projective(const tg_surface *s, const double q[2], int cop
         p[i] = len > 0 && isfinite(len) ? sg * j.X[i + 1] / len : 0;
 }
 
-int tg_surface_eval(const tg_surface *s, const double q[2], int copy, double p[3], double n[3])
+int tg_surface_eval_d(const tg_surface *s, const double q[2], int copy, double p[3], double n[3],
+                      double pu[3], double pv[3])
 {
     tg_jet j;
-    double w, du[3], dv[3];
+    double w;
     jet(s, q, copy, 1, &j, &w);
     if (!finite_point(j.X, w))
         return 0;
-    affine1(&j, p, du, dv);
+    affine1(&j, p, pu, pv);
     return normal_of_jet(&j, n) ? 1 : 2;
+}
+
+int tg_surface_eval(const tg_surface *s, const double q[2], int copy, double p[3], double n[3])
+{
+    double du[3], dv[3];
+    return tg_surface_eval_d(s, q, copy, p, n, du, dv);
 }
 
 /* ---- truncated power series in s = q0 - q0*, for normal limits ---- */

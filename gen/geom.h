@@ -95,20 +95,44 @@ static inline int normalize3(double a[3])
  * distance where n is zero or normal_only is 0); on a boundary edge from a
  * to b (a and b not NULL) at least x's distance to that edge's line, so a
  * curved boundary is followed too. */
+/* The distance from x to the line through a and b (to a where b = a). */
+static inline double line_gap(const double x[3], const double a[3], const double b[3])
+{
+    double e[3], dir[3], cr[3];
+    sub3(x, a, e);
+    sub3(b, a, dir);
+    double len = norm3(dir);
+    cross3(e, dir, cr);
+    return len > 0 ? norm3(cr) / len : norm3(e);
+}
+
 static inline double chord_gap(const double x[3], const double flat[3], const double n[3],
                                int normal_only, const double *a, const double *b)
 {
     double e[3];
     sub3(x, flat, e);
     double dev = normal_only && (n[0] || n[1] || n[2]) ? fabs(dot3(e, n)) : norm3(e);
-    if (a) {
-        double dir[3], cr[3];
-        sub3(b, a, dir);
-        double len = norm3(dir);
-        cross3(e, dir, cr);
-        dev = fmax(dev, len > 0 ? norm3(cr) / len : norm3(e));
-    }
-    return dev;
+    return a ? fmax(dev, line_gap(x, a, b)) : dev;
+}
+
+/* The squared sideways distance (between a face's point and its surface
+ * point, in the tangent plane) from which the normal part of chord_gap
+ * misses too much, for the face abc: a twentieth of its smallest height.
+ * The surface bends away from its tangent plane over a sideways distance
+ * s by k s^2 / 2; across a face of height w whose chord error is within a
+ * tolerance E, the curvature is at most about 8 E / w^2 (k w^2 / 8 is the
+ * error of a chord of length w), so below s = w / 20 the missed part stays
+ * within about 1 % of E, in whichever direction the face is long. */
+static inline double chord_side_reach2(const double a[3], const double b[3], const double c[3])
+{
+    double n[3], e1[3], e2[3], e3[3];
+    sub3(b, a, e1);
+    sub3(c, a, e2);
+    sub3(c, b, e3);
+    cross3(e1, e2, n);
+    double longest = fmax(norm3(e1), fmax(norm3(e2), norm3(e3)));
+    double h = longest > 0 ? norm3(n) / longest : 0;
+    return 0.0025 * h * h;
 }
 
 /* (b - a) x (c - a): twice the area vector of triangle abc, along its

@@ -368,7 +368,9 @@ int tg_wmesh_face(tg_wmesh *w, const tg_dpt c[3])
 /* Distance from the point of the flat face at barycentric b to the surface
  * point at the same barycentric domain point, measured along the surface's
  * normal there (the distance to its tangent plane: the chord error to
- * second order), or the full distance where there is no normal.  On a
+ * second order; where the surface point lies far to the side, also at one
+ * step nearer to the foot point, tg_point_deviation), or the full
+ * distance where there is no normal.  On a
  * boundary edge (edge k of the face, b[(k+2)%3] = 0) the in-plane gap
  * counts too: the distance from the surface point to the edge's line, so
  * a flat surface's curved boundary is followed as well. */
@@ -385,15 +387,23 @@ static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int
     for (int k = 0; k < 3; k++)
         for (int i = 0; i < 3; i++)
             flat[i] += b[k] * w->pos[3 * (size_t)v[k] + i];
-    if (!surface_at(w, &p, x, n))
-        return INFINITY;
     /* next to a singular point the normal part misses what the
      * parametrization's sideways drift adds */
     int normal_only = !w->uv_exact && !w->rough[v[0]] && !w->rough[v[1]] && !w->rough[v[2]];
-    if (boundary_edge < 0)
-        return chord_gap(x, flat, n, normal_only, NULL, NULL);
-    return chord_gap(x, flat, n, normal_only, &w->pos[3 * (size_t)v[boundary_edge]],
-                     &w->pos[3 * (size_t)v[(boundary_edge + 1) % 3]]);
+    const double *ea = boundary_edge >= 0 ? &w->pos[3 * (size_t)v[boundary_edge]] : NULL;
+    const double *eb = boundary_edge >= 0 ? &w->pos[3 * (size_t)v[(boundary_edge + 1) % 3]] : NULL;
+    if (w->s->at_infinity) {
+        if (!surface_at(w, &p, x, n))
+            return INFINITY;
+        return chord_gap(x, flat, n, normal_only, ea, eb);
+    }
+    double q[2];
+    tg_domain_param(w->dm, &p, q);
+    return tg_point_deviation(w->s, q, p.chart, flat, normal_only, ea, eb,
+                              chord_side_reach2(&w->pos[3 * (size_t)v[0]],
+                                                &w->pos[3 * (size_t)v[1]],
+                                                &w->pos[3 * (size_t)v[2]]),
+                              x);
 }
 
 static double deviation(const tg_wmesh *w, uint32_t f, const double b[3], int boundary_edge)

@@ -174,6 +174,23 @@ void tg_surface_point_projective(const tg_surface *s, const double q[2], int cop
  * infinity), 1, or 2 (a point without normal; n zeroed). */
 int tg_surface_eval(const tg_surface *s, const double q[2], int copy, double p[3], double n[3]);
 
+/* tg_surface_eval, and the point's first partials in pu, pv (on return 1
+ * or 2). */
+int tg_surface_eval_d(const tg_surface *s, const double q[2], int copy, double p[3], double n[3],
+                      double pu[3], double pv[3]);
+
+/* The chord error at one point of a face: how far the face's point flat is
+ * from the surface, judged from the surface point x at the face's domain
+ * point q (copy: the sign copy), as chord_gap (geom.h) measures it.  Where
+ * x lies to the side of flat by more than sqrt(reach2) in its tangent
+ * plane, the normal part there can miss the surface's bending over that
+ * distance, so the normal part at the point that Gauss-Newton steps from q
+ * towards flat's foot point reach is measured too, and the larger of the
+ * two counts.  Returns INFINITY at a point at infinity. */
+double tg_point_deviation(const tg_surface *s, const double q[2], int copy, const double flat[3],
+                          int normal_only, const double *a, const double *b, double reach2,
+                          double x[3]);
+
 /* tg_surface_eval at every node (a[i], b[j]) of a grid domain (not the
  * standard structure: its real factors depend on both parameters), node
  * (i, j) at index i * nb + j of pos, nrm (3 each) and kind (the return

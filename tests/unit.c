@@ -276,6 +276,28 @@ TEST(sphere_points_and_normals)
     tg_spec_free(&sp);
 }
 
+/* A point y outside the unit sphere at distance delta, and the surface
+ * point x of a domain point beside y's own, where y - x is tangent to the
+ * sphere at x: the normal part of y - x is 0, the distance is delta. */
+TEST(deviation_measures_at_the_foot_point)
+{
+    tg_spec sp;
+    tg_surface s;
+    tg_diag d;
+    CHECK(!build(sphere_spec, &sp, &s, &d));
+    double q2[2] = {0.5, 1.0}, q[2] = {0.5, 1.05}, u2[3], x[3];
+    CHECK(tg_surface_point(&s, q2, u2, NULL, NULL) && tg_surface_point(&s, q, x, NULL, NULL));
+    double c = u2[0] * x[0] + u2[1] * x[1] + u2[2] * x[2], delta = 1 / c - 1, y[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = (1 + delta) * u2[i];
+    double normal_only = tg_point_deviation(&s, q, 0, y, 1, NULL, NULL, INFINITY, x);
+    double stepped = tg_point_deviation(&s, q, 0, y, 1, NULL, NULL, 0, x);
+    CHECK(delta > 1e-4 && normal_only < 1e-3 * delta);
+    CHECK(fabs(stepped - delta) < 1e-6 * delta);
+    tg_surface_free(&s);
+    tg_spec_free(&sp);
+}
+
 TEST(edges_from_structure)
 {
     tg_spec sp;
@@ -1106,7 +1128,8 @@ int main(int argc, char **argv)
         T(fmt_double_round_trips), T(membuf_collects_output), T(lexer_positions),
         T(expr_precedence), T(expr_points), T(expr_cancellation_warns), T(expr_errors),
         T(infinity_refused_before_meshing), T(spec_defines_override),
-        T(lattice_polygon_facts), T(sphere_points_and_normals), T(edges_from_structure),
+        T(lattice_polygon_facts), T(sphere_points_and_normals), T(deviation_measures_at_the_foot_point),
+        T(edges_from_structure),
         T(describe_reads_like_the_paper), T(moebius_mesh_topology), T(sphere_mesh_is_outward),
         T(adjacency_sorted_and_complete), T(job_runs_each_stage_once),
         T(job_refuses_a_second_mesh), T(pov_solid_through_the_job),
