@@ -113,27 +113,41 @@ static double deviation(const tg_surface *s, const tg_mesh *m, uint32_t f, const
                               x);
 }
 
-/* Bit k of flags[f]: edge k of face f is on the boundary (one face); bit
- * 3 + k: face f is the edge's first use, which measures the points on it
- * once for every face that shares it (the flat point there is the same,
- * and so is the surface point, up to a seam's period). */
+/* Bit k of flags[f]: edge k of face f is on the boundary (one face).  The
+ * points on an edge are measured from each of its faces, as the
+ * refinement measures them: whether the normal part is taken at steps
+ * towards the foot point too depends on the face's shape
+ * (chord_side_reach2). */
 static unsigned char *edge_flags(const tg_mesh *m, const tg_adjacency *a)
 {
     unsigned char *fl = calloc(m->nfaces ? m->nfaces : 1, 1);
-    if (!fl)
-        return NULL;
-    if (!a) {
-        for (uint32_t f = 0; f < m->nfaces; f++)
-            fl[f] = 7u << 3;
+    if (!fl || !a)
         return fl;
-    }
     for (uint32_t e = 0; e < a->nedges; e++) {
         const tg_edge_use *u = &a->use[a->first[e]];
-        fl[u->face] |= (unsigned char)(1u << (3 + u->corner));
         if (tg_edge_faces(a, e) == 1)
             fl[u->face] |= (unsigned char)(1u << u->corner);
     }
     return fl;
+}
+
+/* The largest deviation at the points (i, j, k) / n of face f's
+ * barycentric lattice that are not corners, with skip > 0 not those of the
+ * lattice of step skip / n either (flags: edge_flags). */
+static double lattice_error(const tg_surface *s, const tg_mesh *m, uint32_t f,
+                            unsigned char flags, int n, int skip)
+{
+    double err = 0;
+    for (int i = 0; i <= n; i++)
+        for (int j = 0; i + j <= n; j++) {
+            int k = n - i - j;
+            if (i == n || j == n || k == n || (skip && i % skip == 0 && j % skip == 0))
+                continue;
+            int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
+            double b[3] = {(double)i / n, (double)j / n, (double)k / n};
+            err = fmax(err, deviation(s, m, f, b, edge >= 0 && (flags >> edge & 1) ? edge : -1));
+        }
+    return err;
 }
 
 double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjacency *a)
@@ -148,18 +162,17 @@ double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjac
     unsigned char *fl = edge_flags(m, a);
     if (!fl)
         return -1;
-    for (uint32_t f = 0; f < m->nfaces; f++)
-        for (int i = 0; i <= 5; i++)
-            for (int j = 0; i + j <= 5; j++) {
-                int k = 5 - i - j;
-                if (i == 5 || j == 5 || k == 5)
-                    continue;
-                int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
-                if (edge >= 0 && !(fl[f] >> (3 + edge) & 1))
-                    continue;
-                double b[3] = {i / 5.0, j / 5.0, k / 5.0};
-                err = fmax(err, deviation(s, m, f, b, edge >= 0 && (fl[f] >> edge & 1) ? edge : -1));
-            }
+    /* the centroid, and the 1/10 lattice too where a face comes near the
+     * tolerance it was refined to (the points and the rule of the
+     * refinement, refine.c), or near the largest so far on a grid */
+    double bound = m->tolerance > 0 ? m->tolerance * diag : 0;
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+        double e = fmax(lattice_error(s, m, f, fl[f], 5, 0), deviation(s, m, f, c, -1));
+        if (e * TG_CHORD_FINE_MARGIN > (bound > 0 ? bound : err))
+            e = fmax(e, lattice_error(s, m, f, fl[f], 10, 2));
+        err = fmax(err, e);
+    }
     free(fl);
     return diag > 0 ? err / diag : 0;
 }

@@ -397,8 +397,17 @@ static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int
             return INFINITY;
         return chord_gap(x, flat, n, normal_only, ea, eb);
     }
-    double q[2];
-    tg_domain_param(w->dm, &p, q);
+    /* the domain point between the corners' parameters, as the finished
+     * mesh's uv give it (chord.c), not between their grid coordinates: a
+     * face across rows of unequal spacing would otherwise be measured at
+     * another surface point than the one `info` measures */
+    double q[2] = {0, 0};
+    for (int k = 0; k < 3; k++) {
+        double qk[2];
+        tg_domain_param(w->dm, &c[k], qk);
+        q[0] += b[k] * qk[0];
+        q[1] += b[k] * qk[1];
+    }
     return tg_point_deviation(w->s, q, p.chart, flat, normal_only, ea, eb,
                               chord_side_reach2(&w->pos[3 * (size_t)v[0]],
                                                 &w->pos[3 * (size_t)v[1]],
@@ -502,27 +511,42 @@ static double face_error(const tg_wmesh *w, edge_map *em, uint32_t f)
     return fmax(e, deviation(w, f, c, -1));
 }
 
-/* The points of the barycentric lattice of step 1/5 that are not corners,
- * plus the centroid: the measurement. */
-static double face_error_dense(const tg_wmesh *w, const edge_map *em, uint32_t f)
+/* The largest deviation at the points (i, j, k) / n of face f's
+ * barycentric lattice that are not corners, and with skip > 0 not on the
+ * lattice of step skip / n either (boundary[c]: edge c is on the
+ * surface's boundary). */
+static double lattice_error(const tg_wmesh *w, const int boundary[3], uint32_t f, int n,
+                            int skip)
 {
     double e = 0;
+    for (int i = 0; i <= n; i++)
+        for (int j = 0; i + j <= n; j++) {
+            int k = n - i - j;
+            if (i == n || j == n || k == n || (skip && i % skip == 0 && j % skip == 0))
+                continue;
+            /* b = (i, j, k)/n lies on edge c (corners c, c+1) when the
+             * weight of corner c+2 is zero */
+            int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
+            double b[3] = {(double)i / n, (double)j / n, (double)k / n};
+            e = fmax(e, deviation(w, f, b, edge >= 0 && boundary[edge] ? edge : -1));
+        }
+    return e;
+}
+
+/* The measurement, which a face must pass to stay: the points of the
+ * barycentric lattice of step 1/5 that are not corners and the centroid;
+ * where those come within TG_CHORD_FINE_MARGIN of the tolerance, also the
+ * lattice of step 1/10 (toric.h). */
+static int face_fails_dense(const tg_wmesh *w, const edge_map *em, uint32_t f, double tol)
+{
     int boundary[3]; /* looked up once per edge, not per lattice point */
     for (int c = 0; c < 3; c++)
         boundary[c] = on_boundary(em, w, f, c);
-    for (int i = 0; i <= 5; i++)
-        for (int j = 0; i + j <= 5; j++) {
-            int k = 5 - i - j;
-            if (i == 5 || j == 5 || k == 5)
-                continue;
-            /* b = (i, j, k)/5 lies on edge c (corners c, c+1) when the
-             * weight of corner c+2 is zero */
-            int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
-            double b[3] = {i / 5.0, j / 5.0, k / 5.0};
-            e = fmax(e, deviation(w, f, b, edge >= 0 && boundary[edge] ? edge : -1));
-        }
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    return fmax(e, deviation(w, f, c, -1));
+    double e = fmax(lattice_error(w, boundary, f, 5, 0), deviation(w, f, c, -1));
+    if (e > tol)
+        return 1;
+    return e * TG_CHORD_FINE_MARGIN > tol && lattice_error(w, boundary, f, 10, 2) > tol;
 }
 
 /* ---- bisection -------------------------------------------------------------- */
@@ -808,7 +832,7 @@ static int needs_split(const tg_wmesh *w, edge_map *em, uint32_t f, int dense)
      * a face (near a pinch of the parametrization) the deviation is far
      * from quadratic, and the midpoints missed up to 4.5 times the
      * tolerance on 12 of 38 random specs */
-    return face_error(w, em, f) > tol || (dense && face_error_dense(w, em, f) > tol);
+    return face_error(w, em, f) > tol || (dense && face_fails_dense(w, em, f, tol));
 }
 
 static int refine_queue(tg_wmesh *w, edge_map *em, face_list *q, int dense)

@@ -187,6 +187,16 @@ int tg_surface_eval_d(const tg_surface *s, const double q[2], int copy, double p
  * distance, so the normal part at the point that Gauss-Newton steps from q
  * towards flat's foot point reach is measured too, and the larger of the
  * two counts.  Returns INFINITY at a point at infinity. */
+/* How near the largest deviation on a face's lattice of step 1/5 must
+ * come to a bound before the face is also measured on the lattice of step
+ * 1/10.  A deviation that is quadratic over the face (up to a cubic term)
+ * peaks at most 3.7 % above its largest value on the 1/5 lattice, the edge
+ * midpoints and the centroid; faces next to a horn point of the 2-horn
+ * biangle peaked 4.4 % above.  With the finer lattice on those faces the
+ * independent checker (tests/check_implicit.c) finds the catalogue's
+ * meshes within their tolerance; it costs about a fifth more time. */
+#define TG_CHORD_FINE_MARGIN 1.05
+
 double tg_point_deviation(const tg_surface *s, const double q[2], int copy, const double flat[3],
                           int normal_only, const double *a, const double *b, double reach2,
                           double x[3]);

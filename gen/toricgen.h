@@ -329,14 +329,17 @@ int tg_boundary_loops(const tg_mesh *m, const tg_adjacency *a,
                       uint32_t **loops, uint32_t **starts);
 
 /* The measured chord error: the largest distance between a triangle of m
- * and the surface s, sampled at the 18 points of each triangle's
- * barycentric lattice of step 1/5 that are not corners (the surface point
- * at the same domain point, measured along its normal; on a boundary edge,
- * by the adjacency a, also its distance to the edge's line), divided by
- * the diagonal of m's bounding box; a point on an edge is measured once,
- * from the edge's first face in a.  m must be a mesh of s made by
- * tg_mesh_build; a may be NULL (no boundary, every edge measured from
- * each of its faces).  -1 when memory runs out. */
+ * and the surface s, divided by the diagonal of m's bounding box, sampled
+ * where the refinement samples it: at the 18 points of each triangle's
+ * barycentric lattice of step 1/5 that are not corners and its centroid,
+ * and on the triangles that come within 5 % of m's tolerance (on a grid,
+ * of the largest so far) at the 45 more of step 1/10.  Each sample is the
+ * surface point at the same domain point, measured along its normal, and
+ * where that point lies far to the side also at steps towards the foot
+ * point (tg_point_deviation); on a boundary edge, by the adjacency a, also
+ * its distance to the edge's line.  A point on an edge is measured from
+ * each of its faces.  m must be a mesh of s made by tg_mesh_build; a may be
+ * NULL (no boundary).  -1 when memory runs out. */
 double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjacency *a);
 
 /* ---- printable shells --------------------------------------------------- */

@@ -44,6 +44,29 @@ if [ -z "${SAMPLE:-}" ]; then
     check implicit_ring_wrong_params_fail sh -c "! $CI ring_cyclide $TMP/ring2.obj >/dev/null 2>&1"
 fi
 
+# ---- the adaptive mesh within its tolerance, as an independent checker ----
+# ---- measures it ----
+# build/check_implicit --chord shares no code with the generator: 25 points
+# per triangle (the lattice of step 1/6), each projected onto the implicit
+# surface by Newton steps.  Before the refinement also measured at steps
+# towards the foot point and on the finer lattice (gen/chord.c), it found
+# the cross-cap 5 % over at 1e-3 and 2.6 % at 1e-4, the 1-horn part 1 %.
+for s in sphere torus pear ring_cyclide horn1_part moebius cross_cap; do
+    for tol in 1e-3 1e-4; do
+        in_sample "$s" && want "chord_within_tolerance_${s}_$tol" || continue
+        if ! "$TG" mesh scenes/$s.toric --tolerance $tol -o "$TMP/chord_$s.obj" >/dev/null 2>&1; then
+            fail "chord_within_tolerance_${s}_$tol" "mesh failed"
+            continue
+        fi
+        e=$($CI --chord "$s" "$TMP/chord_$s.obj" 2>&1 | val max_chord_error)
+        if [ -n "$e" ] && awk -v e="$e" -v t="$tol" 'BEGIN { exit !(e <= t) }'; then
+            pass "chord_within_tolerance_${s}_$tol" "$e"
+        else
+            fail "chord_within_tolerance_${s}_$tol" "check_implicit --chord: ${e:-no result} over $tol"
+        fi
+    done
+done
+
 # ---- Bezier patches against de Casteljau ----
 for s in bezier_triangle:triangle bezier_quad:quad; do
     [ -z "${SAMPLE:-}" ] && want "decasteljau_${s%%:*}" || continue

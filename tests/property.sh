@@ -36,7 +36,8 @@
 #   covering            where info prints `covering:`, it is 1
 #   meets_tolerance     the adaptive mesh at --tolerance 1e-3 is within it:
 #                       info's max_chord_error (gen/chord.c, a separate pass
-#                       over the finished mesh, 21 points per face) is at
+#                       over the finished mesh, 18 points per face, 45 more
+#                       on faces near the largest) is at
 #                       most its tolerance:.  The refinement stops on its own
 #                       samples; where those miss a sharp bend inside a face
 #                       this fails (13 of 40 random specs did at 1e-3)
