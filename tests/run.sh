@@ -66,10 +66,23 @@ run_group() { # run_group NAME SCRIPT VARS...
         echo "== $name"
         # shellcheck disable=SC1090
         source tests/lib.sh
+        # the processor time of the group's commands (user + system), which
+        # the other lane's load does not change as it changes the wall time:
+        # after the script, or on its exit (not through a pipe, whose
+        # subshell would count only its own children)
+        # (its own variable: the scripts use name and the like)
+        _run_times=$RUN/$name/times
+        trap 'wait; times >"$_run_times"' EXIT
         # shellcheck disable=SC1090
         source "$script"
+        wait
+        times >"$_run_times"
     ) >"$RUN/$name/log" 2>&1
-    awk -v n="$name" -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { printf "== %s: %.0f s\n", n, b - a }' >>"$RUN/$name/log"
+    local cpu
+    cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] } }
+               END { printf "%.0f", t }' "$RUN/$name/times" 2>/dev/null)
+    awk -v n="$name" -v a="$t0" -v b="$EPOCHREALTIME" -v c="$cpu" \
+        'BEGIN { printf "== %s: %.0f s (processor %s s)\n", n, b - a, c }' >>"$RUN/$name/log"
     echo "$name" >>"$RUN/done"
 }
 
