@@ -25,6 +25,11 @@
 # other one if it came within 15%).  The best uniform grid is the smallest
 # over both spacings and all ratios tried.
 #
+# Optimum: the fewest triangles any mesh can have at E, asymptotically
+# (build/optbound, tests/optbound.c: the area integral of sqrt|K| divided by
+# the largest area a triangle of that curvature may have), so optimum /
+# best uniform is the smallest ratio any mesh could reach.
+#
 # Environment: BENCH_SURFACES, BENCH_TOLS (default "1e-3 1e-4 1e-5"),
 # BENCH_JOBS (searches run side by side, default 2), BENCH_OUT (a directory
 # that keeps the results and every measurement, for tests/bench_equal.sh;
@@ -33,11 +38,13 @@ set -u
 cd "$(dirname "$0")/.."
 TG=${TG:-build/toricgen}
 CI=build/check_implicit
+OB=build/optbound
 SURFACES=${BENCH_SURFACES:-sphere torus pear pear_inclined ring_cyclide horn1_part moebius cross_cap}
 TOLS=$(printf '%s\n' ${BENCH_TOLS:-1e-3 1e-4 1e-5} | sort -g -r | paste -sd' ')
 JOBS=${BENCH_JOBS:-2}
 REF_RES=${BENCH_REF_RES:-256x512}
-[ -x "$TG" ] && [ -x "$CI" ] || { echo "bench_chord: run make build/toricgen build/check_implicit"; exit 1; }
+[ -x "$TG" ] && [ -x "$CI" ] && [ -x "$OB" ] ||
+    { echo "bench_chord: run make build/toricgen build/check_implicit build/optbound"; exit 1; }
 if [ -n "${BENCH_OUT:-}" ]; then
     OUT=$BENCH_OUT
     mkdir -p "$OUT"
@@ -270,17 +277,21 @@ secs=$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.0f", b - a }')
 # ---- the table ------------------------------------------------------------------
 echo "Triangles for a max chord deviation <= E (relative to the bbox diagonal), measured by"
 echo "check_implicit --chord (25 points per triangle; pear_inclined against a $REF_RES reference)"
-printf '%-14s %-6s %9s %10s | %9s %-10s %9s %-10s | %9s %6s\n' surface E adaptive err \
-    arc grid param grid best_unif ratio
+printf '%-14s %-6s %9s %10s | %9s %-10s %9s %-10s | %9s %6s | %8s %6s %6s\n' surface E adaptive err \
+    arc grid param grid best_unif ratio optimum a/opt opt/u
 for s in $SURFACES; do
+    "$OB" "scenes/$s.toric" >"$OUT/optimum.$s" 2>&1
     for e in $TOLS; do
+        opt=$(awk -v e="$e" '$1 == "optimum" { sub(":", "", $2); if ($2 + 0 == e + 0) print $3 }' "$OUT/optimum.$s")
         read -r _ a0 ae0 a ae at < <(awk -v e="$e" '$1 == e' "$OUT/adaptive.$s")
         read -r _ ua uae uag _ < <(awk -v e="$e" '$1 == e' "$OUT/uniform.$s.arc")
         read -r _ up upe upg _ < <(awk -v e="$e" '$1 == e' "$OUT/uniform.$s.param")
         best=$(awk -v a="$ua" -v b="$up" 'BEGIN { if (a == 0) print b; else if (b == 0) print a; else print (a < b ? a : b) }')
         ratio=$(awk -v a="$a" -v b="$best" 'BEGIN { if (a > 0 && b > 0) printf "%.2f", a / b; else print "-" }')
-        printf '%-14s %-6s %9s %10s | %9s %-10s %9s %-10s | %9s %6s\n' "$s" "$e" "$a" \
-            "$(printf '%.3e' "$ae")" "$ua" "$uag" "$up" "$upg" "$best" "$ratio"
+        printf '%-14s %-6s %9s %10s | %9s %-10s %9s %-10s | %9s %6s | %8s %6s %6s\n' "$s" "$e" "$a" \
+            "$(printf '%.3e' "$ae")" "$ua" "$uag" "$up" "$upg" "$best" "$ratio" "${opt:--}" \
+            "$(awk -v a="$a" -v o="$opt" 'BEGIN { if (a > 0 && o > 0) printf "%.2f", a / o; else print "-" }')" \
+            "$(awk -v u="$best" -v o="$opt" 'BEGIN { if (u > 0 && o > 0) printf "%.2f", o / u; else print "-" }')"
         if [ "$a0" != "$a" ]; then
             printf '%-14s %-6s   (--tolerance %s gave %s triangles at %s; %s meets E)\n' "" "" "$e" \
                 "$a0" "$(printf '%.4e' "$ae0")" "$(printf '%.4g' "$at")"
@@ -288,6 +299,9 @@ for s in $SURFACES; do
     done
 done
 echo "ratio = adaptive / best uniform (goal <= 0.33 where the curvature varies, <= 1 on the sphere)"
+echo "optimum = the fewest triangles any mesh can have at E as E -> 0 (build/optbound: the area"
+echo "integral of sqrt|K| over the largest triangle a quadratic allows); opt/u = optimum / best"
+echo "uniform, the smallest ratio any mesh could reach"
 
 # ---- where the triangles go: per triangle at one tolerance ----------------------
 # stats SURFACE OPTIONS...: "p10 p50 p90 shape50" of the mesh

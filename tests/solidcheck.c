@@ -113,6 +113,8 @@ typedef struct {
     vec lo;
     int n[3];
     uint32_t *start, *list;    /* CSR over cells */
+    vec *cen;                  /* per triangle: a bounding sphere's centre, */
+    double *rad;               /* and its radius (to skip far triangles) */
 } tgrid;
 
 static long cell_of(const tgrid *g, int i, int j, int k)
@@ -152,6 +154,14 @@ static void tgrid_build(tgrid *g, const vec *v, uint32_t nv, const uint32_t *t, 
     g->n[2] = (int)((hi.z - lo.z) / cell) + 1;
     long ncell = (long)g->n[0] * g->n[1] * g->n[2];
     g->start = calloc((size_t)ncell + 1, sizeof *g->start);
+    g->cen = malloc((size_t)nt * sizeof *g->cen + 1);
+    g->rad = malloc((size_t)nt * sizeof *g->rad + 1);
+    for (uint32_t f = 0; f < nt; f++) {
+        vec a = v[t[3 * f]], b = v[t[3 * f + 1]], c = v[t[3 * f + 2]];
+        vec m = vmul(vadd(a, vadd(b, c)), 1.0 / 3), da = vsub(a, m), db = vsub(b, m), dc = vsub(c, m);
+        g->cen[f] = m;
+        g->rad[f] = sqrt(fmax(vdot(da, da), fmax(vdot(db, db), vdot(dc, dc))));
+    }
     for (int pass = 0; pass < 2; pass++) {
         for (uint32_t f = 0; f < nt; f++) {
             vec a = v[t[3 * f]], b = v[t[3 * f + 1]], c = v[t[3 * f + 2]];
@@ -179,26 +189,63 @@ static void tgrid_build(tgrid *g, const vec *v, uint32_t nv, const uint32_t *t, 
     }
 }
 
+/* The squared distance from p to cell (i, j, k) of g. */
+static double cell_dist2(const tgrid *g, vec p, int i, int j, int k)
+{
+    double q[3] = {p.x - g->lo.x, p.y - g->lo.y, p.z - g->lo.z}, d2 = 0;
+    int c[3] = {i, j, k};
+    for (int a = 0; a < 3; a++) {
+        double lo = c[a] * g->cell, hi = lo + g->cell;
+        double d = q[a] < lo ? lo - q[a] : q[a] > hi ? q[a] - hi : 0;
+        d2 += d * d;
+    }
+    return d2;
+}
+
+/* The triangles of cell c against p: best lowered to the nearest nearer
+ * than it; returns 1 as soon as one is nearer than stop. */
+static int cell_scan(const tgrid *g, long c, vec p, double *best, double stop)
+{
+    for (uint32_t q = g->start[c]; q < g->start[c + 1]; q++) {
+        uint32_t f = g->list[q];
+        vec dc = vsub(p, g->cen[f]);
+        double far = *best + g->rad[f];
+        if (vdot(dc, dc) >= far * far)
+            continue;   /* its bounding sphere is no nearer than best */
+        const uint32_t *t = &g->t[3 * f];
+        double d = tri_dist(p, g->v[t[0]], g->v[t[1]], g->v[t[2]]);
+        if (d < *best) {
+            *best = d;
+            if (d < stop)
+                return 1;
+        }
+    }
+    return 0;
+}
+
 /* Distance from p to the nearest triangle within r; r when there is none.
- * With stop > 0, returns as soon as one is nearer than stop. */
+ * With stop > 0, returns as soon as one is nearer than stop.  (The cell of
+ * p first, so that cells and triangles farther than the nearest so far are
+ * skipped: the result is the same as trying all.) */
 static double tgrid_dist(const tgrid *g, vec p, double r, double stop)
 {
     int l[3], h[3];
     cell_range(g, vsub(p, (vec){r, r, r}), vadd(p, (vec){r, r, r}), l, h);
     double best = r;
+    int ci = (int)floor((p.x - g->lo.x) / g->cell), cj = (int)floor((p.y - g->lo.y) / g->cell),
+        ck = (int)floor((p.z - g->lo.z) / g->cell);
+    int own = ci >= l[0] && ci <= h[0] && cj >= l[1] && cj <= h[1] && ck >= l[2] && ck <= h[2];
+    if (own && cell_scan(g, cell_of(g, ci, cj, ck), p, &best, stop))
+        return best;
     for (int k = l[2]; k <= h[2]; k++)
         for (int j = l[1]; j <= h[1]; j++)
             for (int i = l[0]; i <= h[0]; i++) {
                 long c = cell_of(g, i, j, k);
-                for (uint32_t q = g->start[c]; q < g->start[c + 1]; q++) {
-                    const uint32_t *t = &g->t[3 * g->list[q]];
-                    double d = tri_dist(p, g->v[t[0]], g->v[t[1]], g->v[t[2]]);
-                    if (d < best) {
-                        best = d;
-                        if (best < stop)
-                            return best;
-                    }
-                }
+                if (g->start[c] == g->start[c + 1] || (own && i == ci && j == cj && k == ck) ||
+                    cell_dist2(g, p, i, j, k) >= best * best)
+                    continue;
+                if (cell_scan(g, c, p, &best, stop))
+                    return best;
             }
     return best;
 }

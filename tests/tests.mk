@@ -66,6 +66,10 @@ build/solidcheck: tests/solidcheck.c build/libtoricgen.a | build/tests
 build/areas: tests/areas.c build/libtoricgen.a | build/tests
 	$(say) CC $@
 	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
+# the fewest triangles any mesh can have at a chord error (tests/bench chord)
+build/optbound: tests/optbound.c build/libtoricgen.a | build/tests
+	$(say) CC $@
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
 build/bench_dtoa: tests/bench_dtoa.c build/libtoricgen.a | build/tests
 	$(say) CC $@
 	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
@@ -80,7 +84,7 @@ test: $(TEST_DEPS)
 	@bash tests/run.sh $(if $(T),-k '$(T)')
 test-core: $(TEST_DEPS)
 	@bash tests/run.sh -g core
-bench: build/toricgen build/scadcheck build/imgcmp build/check_implicit build/bench_dtoa
+bench: build/toricgen build/scadcheck build/imgcmp build/check_implicit build/bench_dtoa build/optbound
 	@bash tests/bench
 bench-pov: build/toricgen build/imgcmp
 	@bash tests/bench_pov.sh
