@@ -172,11 +172,11 @@ static int has_vertex(const uint32_t *t, uint32_t v)
 enum { MAX_FAN = 64 };
 
 /* Whether collapsing from into to keeps the mesh a manifold and its faces
- * unfolded. */
-static int can_collapse(const dec *s, uint32_t from, uint32_t to)
+ * unfolded (nf: the a neighbours of from, as neighbours gives them). */
+static int can_collapse(const dec *s, uint32_t from, const uint32_t *nf, uint32_t a, uint32_t to)
 {
-    uint32_t nf[MAX_FAN], nt[MAX_FAN], shared = 0, both = 0;
-    uint32_t a = neighbours(s, from, nf, MAX_FAN), b = neighbours(s, to, nt, MAX_FAN);
+    uint32_t nt[MAX_FAN], shared = 0, both = 0;
+    uint32_t b = neighbours(s, to, nt, MAX_FAN);
     if (a > MAX_FAN || b > MAX_FAN || a < 3)
         return 0;
     for (uint32_t i = 0; i < a; i++)
@@ -236,7 +236,7 @@ static uint32_t best_collapse(const dec *s, uint32_t v, double *cost)
         w[j] = nb[i];
     }
     for (uint32_t i = 0; i < m; i++)
-        if (can_collapse(s, v, w[i])) {
+        if (can_collapse(s, v, nb, n, w[i])) {
             *cost = c[i];
             return w[i];
         }
