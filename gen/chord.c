@@ -162,17 +162,26 @@ double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjac
     unsigned char *fl = edge_flags(m, a);
     if (!fl)
         return -1;
-    /* the centroid, and the 1/10 lattice too where a face comes near the
-     * tolerance it was refined to (the points and the rule of the
-     * refinement, refine.c), or near the largest so far on a grid */
-    double bound = m->tolerance > 0 ? m->tolerance * diag : 0;
+    /* the 1/5 lattice and the centroid of every face, then the 1/10
+     * lattice where a face comes near the tolerance it was refined to (the
+     * points and the rule of the refinement, refine.c), on a grid near the
+     * largest of the first pass */
+    float *coarse = malloc((m->nfaces ? m->nfaces : 1) * sizeof *coarse);
+    if (!coarse) {
+        free(fl);
+        return -1;
+    }
     for (uint32_t f = 0; f < m->nfaces; f++) {
         double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
         double e = fmax(lattice_error(s, m, f, fl[f], 5, 0), deviation(s, m, f, c, -1));
-        if (e * TG_CHORD_FINE_MARGIN > (bound > 0 ? bound : err))
-            e = fmax(e, lattice_error(s, m, f, fl[f], 10, 2));
+        coarse[f] = (float)e;
         err = fmax(err, e);
     }
+    double bound = m->tolerance > 0 ? m->tolerance * diag : err;
+    for (uint32_t f = 0; f < m->nfaces; f++)
+        if ((double)coarse[f] * TG_CHORD_FINE_MARGIN > bound * (1 - 1e-6))
+            err = fmax(err, lattice_error(s, m, f, fl[f], 10, 2));
+    free(coarse);
     free(fl);
     return diag > 0 ? err / diag : 0;
 }
