@@ -107,10 +107,9 @@ static double deviation(const tg_surface *s, const tg_mesh *m, uint32_t f, const
     const uint32_t *t = &m->tri[3 * (size_t)f];
     const double *a = edge >= 0 ? &m->pos[3 * (size_t)t[edge]] : NULL;
     const double *c = edge >= 0 ? &m->pos[3 * (size_t)t[(edge + 1) % 3]] : NULL;
-    return tg_point_deviation(s, q, chart, flat, 1, a, c,
-                              chord_side_reach2(&m->pos[3 * (size_t)t[0]],
-                                                &m->pos[3 * (size_t)t[1]], &m->pos[3 * (size_t)t[2]]),
-                              x);
+    double reach2 = chord_side_reach2(&m->pos[3 * (size_t)t[0]], &m->pos[3 * (size_t)t[1]],
+                                      &m->pos[3 * (size_t)t[2]]);
+    return tg_point_deviation(s, q, chart, flat, 1, a, c, reach2, x);
 }
 
 /* Bit k of flags[f]: edge k of face f is on the boundary (one face).  The
@@ -137,16 +136,12 @@ static unsigned char *edge_flags(const tg_mesh *m, const tg_adjacency *a)
 static double lattice_error(const tg_surface *s, const tg_mesh *m, uint32_t f,
                             unsigned char flags, int n, int skip)
 {
-    double err = 0;
-    for (int i = 0; i <= n; i++)
-        for (int j = 0; i + j <= n; j++) {
-            int k = n - i - j;
-            if (i == n || j == n || k == n || (skip && i % skip == 0 && j % skip == 0))
-                continue;
-            int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
-            double b[3] = {(double)i / n, (double)j / n, (double)k / n};
-            err = fmax(err, deviation(s, m, f, b, edge >= 0 && (flags >> edge & 1) ? edge : -1));
-        }
+    double b[LATTICE_MAX][3], err = 0;
+    int edge[LATTICE_MAX], np = lattice_points(n, skip, b, edge);
+    for (int p = 0; p < np; p++) {
+        int boundary = edge[p] >= 0 && (flags >> edge[p] & 1);
+        err = fmax(err, deviation(s, m, f, b[p], boundary ? edge[p] : -1));
+    }
     return err;
 }
 

@@ -135,6 +135,31 @@ static inline double chord_side_reach2(const double a[3], const double b[3], con
     return 0.0025 * h * h;
 }
 
+/* The points (i, j, k) / n of a triangle's barycentric lattice that are
+ * not corners, and with skip > 0 not on the lattice of step skip / n
+ * either, into b (room for (n + 1)(n + 2) / 2), with the edge each lies on
+ * in edge (edge c joins corners c and c + 1: the weight of corner c + 2 is
+ * zero), -1 inside; returns their count. */
+static inline int lattice_points(int n, int skip, double (*b)[3], int *edge)
+{
+    int np = 0;
+    for (int i = 0; i <= n; i++)
+        for (int j = 0; i + j <= n; j++) {
+            int k = n - i - j;
+            if (i == n || j == n || k == n || (skip && i % skip == 0 && j % skip == 0))
+                continue;
+            edge[np] = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
+            b[np][0] = (double)i / n;
+            b[np][1] = (double)j / n;
+            b[np][2] = (double)k / n;
+            np++;
+        }
+    return np;
+}
+
+/* The largest of the lattices lattice_points makes: n = 10. */
+enum { LATTICE_MAX = 66 };
+
 /* (b - a) x (c - a): twice the area vector of triangle abc, along its
  * counter-clockwise normal. */
 static inline void tri_cross(const double a[3], const double b[3], const double c[3],

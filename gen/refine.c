@@ -518,18 +518,10 @@ static double face_error(const tg_wmesh *w, edge_map *em, uint32_t f)
 static double lattice_error(const tg_wmesh *w, const int boundary[3], uint32_t f, int n,
                             int skip)
 {
-    double e = 0;
-    for (int i = 0; i <= n; i++)
-        for (int j = 0; i + j <= n; j++) {
-            int k = n - i - j;
-            if (i == n || j == n || k == n || (skip && i % skip == 0 && j % skip == 0))
-                continue;
-            /* b = (i, j, k)/n lies on edge c (corners c, c+1) when the
-             * weight of corner c+2 is zero */
-            int edge = k == 0 ? 0 : i == 0 ? 1 : j == 0 ? 2 : -1;
-            double b[3] = {(double)i / n, (double)j / n, (double)k / n};
-            e = fmax(e, deviation(w, f, b, edge >= 0 && boundary[edge] ? edge : -1));
-        }
+    double b[LATTICE_MAX][3], e = 0;
+    int edge[LATTICE_MAX], np = lattice_points(n, skip, b, edge);
+    for (int p = 0; p < np; p++)
+        e = fmax(e, deviation(w, f, b[p], edge[p] >= 0 && boundary[edge[p]] ? edge[p] : -1));
     return e;
 }
 
