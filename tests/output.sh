@@ -199,29 +199,23 @@ want output_spec_itself_refused && t_spec_itself
 # nonempty) or no file.  With LINK, -o is a link in another directory and
 # the temporary must appear next to the link's target.
 t_signal() {
-    local name=$1 sig=$2 code=$3 old=$4 link=${5:-} d=$O/sig_$1 try
-    local out=$d/real/big.obj arg=$d/real/big.obj pid i seen rc
-    # a run that ends before the signal comes (the writer won the race on
-    # a busy machine: exit 0, the file complete) did not test the signal;
-    # it is run again, up to five times
-    for ((try = 0; try < 5; try++)); do
-        rm -rf "$d"
-        mkdir -p "$d/real" "$d/links"
-        arg=$d/real/big.obj
-        if [ -n "$link" ]; then ln -s ../real/big.obj "$d/links/big.obj"; arg=$d/links/big.obj; fi
-        [ -n "$old" ] && echo old >"$out"
-        "$TG" mesh scenes/torus.toric --res 512 -o "$arg" 2>/dev/null &
-        pid=$! seen=0
-        for ((i = 0; i < 3000; i++)); do
-            if compgen -G "$d/real/.big.obj.??????" >/dev/null; then seen=1; break; fi
-            kill -0 $pid 2>/dev/null || break
-            sleep 0.01
-        done
-        # at once: the whole 60 MB file is written in a fraction of a second
-        kill -"$sig" $pid 2>/dev/null
-        wait $pid; rc=$?
-        [ $rc = 0 ] && [ $seen = 1 ] || break
+    local name=$1 sig=$2 code=$3 old=$4 link=${5:-} d=$O/sig_$1
+    mkdir -p "$d/real" "$d/links"
+    local out=$d/real/big.obj arg=$d/real/big.obj
+    if [ -n "$link" ]; then ln -s ../real/big.obj "$d/links/big.obj"; arg=$d/links/big.obj; fi
+    [ -n "$old" ] && echo old >"$out"
+    # with the signals' default actions: a suite started under nohup hands
+    # its children SIGHUP ignored (the generator then rightly finishes)
+    env --default-signal="$sig" "$TG" mesh scenes/torus.toric --res 512 -o "$arg" 2>/dev/null &
+    local pid=$! i seen=0 rc
+    for ((i = 0; i < 3000; i++)); do
+        if compgen -G "$d/real/.big.obj.??????" >/dev/null; then seen=1; break; fi
+        kill -0 $pid 2>/dev/null || break
+        sleep 0.01
     done
+    # at once: the whole 60 MB file is written in a fraction of a second
+    kill -"$sig" $pid 2>/dev/null
+    wait $pid; rc=$?
     local left
     left=$(temps "$d")
     if [ $seen = 0 ]; then
