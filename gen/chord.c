@@ -81,6 +81,14 @@ double tg_point_deviation(const tg_surface *s, const double q[2], int copy, cons
     return a ? fmax(dev, line_gap(x, a, b)) : dev;
 }
 
+/* chord_side_reach2 of face f. */
+static double face_reach2(const tg_mesh *m, uint32_t f)
+{
+    const uint32_t *t = &m->tri[3 * (size_t)f];
+    return chord_side_reach2(&m->pos[3 * (size_t)t[0]], &m->pos[3 * (size_t)t[1]],
+                             &m->pos[3 * (size_t)t[2]]);
+}
+
 static void corner_param(const tg_surface *s, const tg_mesh *m, uint32_t a, double q[2])
 {
     for (int k = 0; k < 2; k++)
@@ -92,7 +100,7 @@ static void corner_param(const tg_surface *s, const tg_mesh *m, uint32_t a, doub
  * (the whole distance where there is no normal); on a boundary edge
  * (edge k, from corner k to k+1) also the distance to that edge's line. */
 static double deviation(const tg_surface *s, const tg_mesh *m, uint32_t f, const double b[3],
-                        int edge)
+                        int edge, double reach2)
 {
     double q[2] = {0, 0}, flat[3] = {0, 0, 0}, x[3];
     for (int k = 0; k < 3; k++) {
@@ -107,8 +115,6 @@ static double deviation(const tg_surface *s, const tg_mesh *m, uint32_t f, const
     const uint32_t *t = &m->tri[3 * (size_t)f];
     const double *a = edge >= 0 ? &m->pos[3 * (size_t)t[edge]] : NULL;
     const double *c = edge >= 0 ? &m->pos[3 * (size_t)t[(edge + 1) % 3]] : NULL;
-    double reach2 = chord_side_reach2(&m->pos[3 * (size_t)t[0]], &m->pos[3 * (size_t)t[1]],
-                                      &m->pos[3 * (size_t)t[2]]);
     return tg_point_deviation(s, q, chart, flat, 1, a, c, reach2, x);
 }
 
@@ -134,13 +140,13 @@ static unsigned char *edge_flags(const tg_mesh *m, const tg_adjacency *a)
  * barycentric lattice that are not corners, with skip > 0 not those of the
  * lattice of step skip / n either (flags: edge_flags). */
 static double lattice_error(const tg_surface *s, const tg_mesh *m, uint32_t f,
-                            unsigned char flags, int n, int skip)
+                            unsigned char flags, double reach2, int n, int skip)
 {
     double b[LATTICE_MAX][3], err = 0;
     int edge[LATTICE_MAX], np = lattice_points(n, skip, b, edge);
     for (int p = 0; p < np; p++) {
         int boundary = edge[p] >= 0 && (flags >> edge[p] & 1);
-        err = fmax(err, deviation(s, m, f, b[p], boundary ? edge[p] : -1));
+        err = fmax(err, deviation(s, m, f, b[p], boundary ? edge[p] : -1, reach2));
     }
     return err;
 }
@@ -167,15 +173,17 @@ double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjac
         return -1;
     }
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-        double e = fmax(lattice_error(s, m, f, fl[f], 5, 0), deviation(s, m, f, c, -1));
+        double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3}, r2 = face_reach2(m, f);
+        double e = fmax(lattice_error(s, m, f, fl[f], r2, 5, 0), deviation(s, m, f, c, -1, r2));
         coarse[f] = (float)e;
         err = fmax(err, e);
     }
+    /* (the bound lowered by a float's rounding of the first pass's value,
+     * so that no face the refinement measured finely is left out) */
     double bound = m->tolerance > 0 ? m->tolerance * diag : err;
     for (uint32_t f = 0; f < m->nfaces; f++)
         if ((double)coarse[f] * TG_CHORD_FINE_MARGIN > bound * (1 - 1e-6))
-            err = fmax(err, lattice_error(s, m, f, fl[f], 10, 2));
+            err = fmax(err, lattice_error(s, m, f, fl[f], face_reach2(m, f), 10, 2));
     free(coarse);
     free(fl);
     return diag > 0 ? err / diag : 0;

@@ -89,12 +89,6 @@ static inline int normalize3(double a[3])
     return 1;
 }
 
-/* The chord error at one point of a triangle: the distance between the
- * surface point x and the triangle's point flat at the same barycentric
- * domain point, measured along the surface's unit normal n (the whole
- * distance where n is zero or normal_only is 0); on a boundary edge from a
- * to b (a and b not NULL) at least x's distance to that edge's line, so a
- * curved boundary is followed too. */
 /* The distance from x to the line through a and b (to a where b = a). */
 static inline double line_gap(const double x[3], const double a[3], const double b[3])
 {
@@ -106,6 +100,12 @@ static inline double line_gap(const double x[3], const double a[3], const double
     return len > 0 ? norm3(cr) / len : norm3(e);
 }
 
+/* The chord error at one point of a triangle: the distance between the
+ * surface point x and the triangle's point flat at the same barycentric
+ * domain point, measured along the surface's unit normal n (the whole
+ * distance where n is zero or normal_only is 0); on a boundary edge from a
+ * to b (a and b not NULL) at least x's distance to that edge's line, so a
+ * curved boundary is followed too. */
 static inline double chord_gap(const double x[3], const double flat[3], const double n[3],
                                int normal_only, const double *a, const double *b)
 {

@@ -368,22 +368,19 @@ int tg_wmesh_face(tg_wmesh *w, const tg_dpt c[3])
 /* Distance from the point of the flat face at barycentric b to the surface
  * point at the same barycentric domain point, measured along the surface's
  * normal there (the distance to its tangent plane: the chord error to
- * second order; where the surface point lies far to the side, also at one
- * step nearer to the foot point, tg_point_deviation), or the full
- * distance where there is no normal.  On a
+ * second order; where the surface point lies far to the side, also at
+ * steps towards the foot point: tg_point_deviation, reach2 the face's
+ * chord_side_reach2), or the full distance where there is no normal.  On a
  * boundary edge (edge k of the face, b[(k+2)%3] = 0) the in-plane gap
  * counts too: the distance from the surface point to the edge's line, so
  * a flat surface's curved boundary is followed as well. */
 static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int boundary_edge,
-                           double x[3])
+                           double reach2, double x[3])
 {
     const uint32_t *v = &w->tri[3 * (size_t)f];
     tg_dpt c[3];
     tg_wmesh_corners(w, f, c);
-    tg_dpt p = c[0];
-    double flat[3] = {0, 0, 0}, n[3];
-    p.u[0] = b[0] * c[0].u[0] + b[1] * c[1].u[0] + b[2] * c[2].u[0];
-    p.u[1] = b[0] * c[0].u[1] + b[1] * c[1].u[1] + b[2] * c[2].u[1];
+    double flat[3] = {0, 0, 0};
     for (int k = 0; k < 3; k++)
         for (int i = 0; i < 3; i++)
             flat[i] += b[k] * w->pos[3 * (size_t)v[k] + i];
@@ -393,6 +390,10 @@ static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int
     const double *ea = boundary_edge >= 0 ? &w->pos[3 * (size_t)v[boundary_edge]] : NULL;
     const double *eb = boundary_edge >= 0 ? &w->pos[3 * (size_t)v[(boundary_edge + 1) % 3]] : NULL;
     if (w->s->at_infinity) {
+        tg_dpt p = c[0];
+        double n[3];
+        p.u[0] = b[0] * c[0].u[0] + b[1] * c[1].u[0] + b[2] * c[2].u[0];
+        p.u[1] = b[0] * c[0].u[1] + b[1] * c[1].u[1] + b[2] * c[2].u[1];
         if (!surface_at(w, &p, x, n))
             return INFINITY;
         return chord_gap(x, flat, n, normal_only, ea, eb);
@@ -408,17 +409,22 @@ static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int
         q[0] += b[k] * qk[0];
         q[1] += b[k] * qk[1];
     }
-    return tg_point_deviation(w->s, q, p.chart, flat, normal_only, ea, eb,
-                              chord_side_reach2(&w->pos[3 * (size_t)v[0]],
-                                                &w->pos[3 * (size_t)v[1]],
-                                                &w->pos[3 * (size_t)v[2]]),
-                              x);
+    return tg_point_deviation(w->s, q, c[0].chart, flat, normal_only, ea, eb, reach2, x);
 }
 
-static double deviation(const tg_wmesh *w, uint32_t f, const double b[3], int boundary_edge)
+/* chord_side_reach2 of face f. */
+static double face_reach2(const tg_wmesh *w, uint32_t f)
+{
+    const uint32_t *v = &w->tri[3 * (size_t)f];
+    return chord_side_reach2(&w->pos[3 * (size_t)v[0]], &w->pos[3 * (size_t)v[1]],
+                             &w->pos[3 * (size_t)v[2]]);
+}
+
+static double deviation(const tg_wmesh *w, uint32_t f, const double b[3], int boundary_edge,
+                        double reach2)
 {
     double x[3];
-    return deviation_at(w, f, b, boundary_edge, x);
+    return deviation_at(w, f, b, boundary_edge, reach2, x);
 }
 
 /* ---- edges ---------------------------------------------------------------- */
@@ -486,7 +492,7 @@ static const edge_rec *measured_edge(const tg_wmesh *w, edge_map *em, uint32_t f
     if (r->err_rel < 0) {
         double bc[3] = {0, 0, 0}, x[3], da[3], db[3];
         bc[k] = bc[(k + 1) % 3] = 0.5;
-        double err = deviation_at(w, f, bc, r->f[1] == UINT32_MAX ? k : -1, x);
+        double err = deviation_at(w, f, bc, r->f[1] == UINT32_MAX ? k : -1, face_reach2(w, f), x);
         sub3(x, &w->pos[3 * (size_t)a], da);
         sub3(x, &w->pos[3 * (size_t)b], db);
         double len = isfinite(err) ? norm3(da) + norm3(db) : INFINITY;
@@ -508,20 +514,21 @@ static double face_error(const tg_wmesh *w, edge_map *em, uint32_t f)
     for (int k = 0; k < 3; k++)
         e = fmax(e, edge_err(measured_edge(w, em, f, k)));
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    return fmax(e, deviation(w, f, c, -1));
+    return fmax(e, deviation(w, f, c, -1, face_reach2(w, f)));
 }
 
 /* The largest deviation at the points (i, j, k) / n of face f's
  * barycentric lattice that are not corners, and with skip > 0 not on the
  * lattice of step skip / n either (boundary[c]: edge c is on the
  * surface's boundary). */
-static double lattice_error(const tg_wmesh *w, const int boundary[3], uint32_t f, int n,
-                            int skip)
+static double lattice_error(const tg_wmesh *w, const int boundary[3], double reach2, uint32_t f,
+                            int n, int skip)
 {
     double b[LATTICE_MAX][3], e = 0;
     int edge[LATTICE_MAX], np = lattice_points(n, skip, b, edge);
     for (int p = 0; p < np; p++)
-        e = fmax(e, deviation(w, f, b[p], edge[p] >= 0 && boundary[edge[p]] ? edge[p] : -1));
+        e = fmax(e, deviation(w, f, b[p], edge[p] >= 0 && boundary[edge[p]] ? edge[p] : -1,
+                              reach2));
     return e;
 }
 
@@ -535,10 +542,11 @@ static int face_fails_dense(const tg_wmesh *w, const edge_map *em, uint32_t f, d
     for (int c = 0; c < 3; c++)
         boundary[c] = on_boundary(em, w, f, c);
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    double e = fmax(lattice_error(w, boundary, f, 5, 0), deviation(w, f, c, -1));
+    double reach2 = face_reach2(w, f); /* once per face, not per point */
+    double e = fmax(lattice_error(w, boundary, reach2, f, 5, 0), deviation(w, f, c, -1, reach2));
     if (e > tol)
         return 1;
-    return e * TG_CHORD_FINE_MARGIN > tol && lattice_error(w, boundary, f, 10, 2) > tol;
+    return e * TG_CHORD_FINE_MARGIN > tol && lattice_error(w, boundary, reach2, f, 10, 2) > tol;
 }
 
 /* ---- bisection -------------------------------------------------------------- */

@@ -67,16 +67,14 @@ run_group() { # run_group NAME SCRIPT VARS...
         # shellcheck disable=SC1090
         source tests/lib.sh
         # the processor time of the group's commands (user + system), which
-        # the other lane's load does not change as it changes the wall time:
-        # after the script, or on its exit (not through a pipe, whose
-        # subshell would count only its own children)
-        # (its own variable: the scripts use name and the like)
+        # the other lane's load does not change as it changes the wall time,
+        # when the subshell ends, also by an exit in the script (not through
+        # a pipe, whose subshell would count only its own children; in a
+        # variable of its own, as the scripts use name and the like)
         _run_times=$RUN/$name/times
         trap 'wait; times >"$_run_times"' EXIT
         # shellcheck disable=SC1090
         source "$script"
-        wait
-        times >"$_run_times"
     ) >"$RUN/$name/log" 2>&1
     local cpu
     cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] } }
