@@ -383,7 +383,7 @@ static int print_build(const tg_job *job, double tol, tg_mesh **pm, tg_pieces *p
 /* The thickening limit with the printable union's balls (first: per level
  * of pc), kept as the job's thickening. */
 static const tg_thickening *union_thickening(tg_job *job, const tg_pieces *pc, uint32_t points,
-                                             double *first, tg_diag *d)
+                                             double *first, double *ball_max, tg_diag *d)
 {
     double reach[TG_PIECES_LEVELS], lo[TG_PIECES_LEVELS], hi[TG_PIECES_LEVELS];
     for (int l = 0; l < pc->nlevels; l++) {
@@ -394,7 +394,8 @@ static const tg_thickening *union_thickening(tg_job *job, const tg_pieces *pc, u
         lo[l] = l ? pc->level[l - 1].limit : 0;
         hi[l] = v->limit;
     }
-    tg_thickening_balls balls = {pc->centre, pc->nballs, pc->nlevels, reach, lo, hi, first};
+    tg_thickening_balls balls = {pc->centre, pc->nballs, pc->nlevels, reach, lo, hi, first,
+                                 ball_max};
     job->thickening_state = tg_thickening_compute(&job->surf, &balls, points, &job->thickening,
                                                   &job->thickening_diag) ? -1 : 1;
     return tg_job_thickening(job, points, d);
@@ -416,9 +417,10 @@ static int write_scad(tg_job *job, const tg_write_options *opt, tg_out *o, tg_di
     tg_pieces pc = {0};
     tg_diag pd = {0};
     int print = needs_print(sh, th), made = print && print_build(job, opt->print_tolerance, &pm, &pc, &pd) == 0;
-    double first[TG_PIECES_LEVELS];
-    const tg_thickening *tk = made ? union_thickening(job, &pc, opt->thickening_points, first, d) : NULL;
-    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg, tk, first};
+    double first[TG_PIECES_LEVELS], ball_max[TG_PIECES_LEVELS];
+    const tg_thickening *tk =
+        made ? union_thickening(job, &pc, opt->thickening_points, first, ball_max, d) : NULL;
+    tg_scad_print pr = {pm, made ? &pc : NULL, pd.msg, tk, first, ball_max};
     int rc = made && !tk ? -1
              : tg_write_scad(o, &job->surf, job->mesh, &job->topo, sh, th, have ? &lod : NULL,
                              print ? &pr : NULL, opt, d);

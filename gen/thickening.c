@@ -27,7 +27,9 @@
  * the first threshold above that where it changes and does not come back
  * within AFTER_CELLS (first_change).  The printable unions' balls
  * (tg_thickening_balls) are one more field on the same grid, the smaller
- * of the distance to the surface and to each ball, swept alike per level.
+ * of the distance to the surface and to each ball, swept alike per level;
+ * a larger ball than the smallest, one more: the distance to the nearest
+ * centre outside the thickened surface, swept over the ball's radius.
  * Both sweeps are deterministic: the points sort by value, ties by index. */
 #include "diag.h"
 #include "geom.h"
@@ -506,14 +508,44 @@ static void union_field(const grid *g, const tg_thickening_balls *bl, double rea
             }
 }
 
+/* The ball radius from which the union of the thickened surface at h and
+ * balls of that radius at the centres has other Betti numbers than ref,
+ * by one sweep over the radius: the field is 0 within h/2 of the surface,
+ * elsewhere the distance to the nearest centre.  One cell less than the
+ * sampled change, which is known to about a cell; HUGE_VAL when there is
+ * none; -1 when memory runs out. */
+static double ball_max_at(const grid *g, const tg_thickening_balls *bl, double h,
+                          const long ref[3], float *f)
+{
+    for (int32_t k = 0; k < g->n[2]; k++)
+        for (int32_t j = 0; j < g->n[1]; j++)
+            for (int32_t i = 0; i < g->n[0]; i++) {
+                size_t p = point_index(g, i, j, k);
+                double x[3], v = HUGE_VAL;
+                grid_point(g, i, j, k, x);
+                for (uint32_t b = 0; b < bl->nballs; b++)
+                    v = fmin(v, dist3(x, &bl->centre[3 * (size_t)b]));
+                f[p] = g->dist[p] <= h / 2 ? 0 : (float)v;
+            }
+    sweep sw;
+    if (sweep_build(g, f, &sw))
+        return -1;
+    long after[3];
+    double at = first_change(g, &sw, 0, ref, after);
+    sweep_free(&sw);
+    return fmax(0, at - g->cell);
+}
+
 /* Each level's first thickness (in its range, below the surface's limit)
- * at which the union with its balls changes the surface's topology. */
+ * at which the union with its balls changes the surface's topology; then
+ * the largest ball, at the thickest any level is used at. */
 static int read_balls(const grid *g, const tg_thickening *t, const tg_thickening_balls *bl)
 {
     long ref[3] = {t->parts, t->holes, t->cavities}, b[3], after[3];
     float *f = malloc(g->count * sizeof *f);
     if (!f)
         return -1;
+    double top = 0; /* the thickest any level is used at */
     for (int l = 0; l < bl->nlevels; l++) {
         double lo = bl->lo[l], hi = fmin(bl->hi[l], t->limit);
         bl->first[l] = bl->hi[l];
@@ -531,6 +563,21 @@ static int read_balls(const grid *g, const tg_thickening *t, const tg_thickening
         if (2 * at < hi)
             bl->first[l] = fmax(lo, 2 * at);
         sweep_free(&sw);
+        if (bl->first[l] > lo)
+            top = fmax(top, fmin(hi, bl->first[l]));
+    }
+    if (bl->ball_max) {
+        /* one sweep, at that thickness or the thinnest the grid resolves
+         * (REF_CELLS), whichever is thicker: a thicker wall leaves the
+         * balls less room, so the bound holds for the thinner levels */
+        double r = HUGE_VAL, resolved = 2 * REF_CELLS * g->cell;
+        if (top > 0 && (r = ball_max_at(g, bl, resolved < t->limit ? fmax(top, resolved) : top,
+                                        ref, f)) < 0) {
+            free(f);
+            return -1;
+        }
+        for (int l = 0; l < bl->nlevels; l++) /* past the limit: no bound */
+            bl->ball_max[l] = bl->lo[l] < fmin(bl->hi[l], t->limit) ? r : HUGE_VAL;
     }
     free(f);
     return 0;

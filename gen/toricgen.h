@@ -461,20 +461,27 @@ typedef struct {
  * centres (3 each, scale 1).  first[l] gets the smallest such h below the
  * surface's own limit at which the union of the thickened surface and the
  * balls has other Betti numbers than the thickened surface (a ball fills
- * a cavity or closes a hole), hi[l] when there is none. */
+ * a cavity or closes a hole), hi[l] when there is none.  ball_max (may be
+ * NULL) gets, per level, the ball radius from which balls change them,
+ * swept once at the thickest h any level is used at (the smaller of hi[l]
+ * and first[l]), where the thickened surface leaves the balls the least
+ * room; HUGE_VAL when no ball does.  Below a level's smallest ball
+ * (reach[l] + h/2), only that one is safe. */
 typedef struct {
     const double *centre;
     uint32_t nballs;
     int nlevels;
     const double *reach, *lo, *hi;
     double *first;
+    double *ball_max;
 } tg_thickening_balls;
 
 /* Fills *t for s, and balls->first when balls is not NULL (one more sweep
- * per level), on a grid of about `points` points (0: TG_THICKENING_POINTS;
- * at least 1000; the cell grows as the cube root of fewer).  Returns 0, or
- * -1 with d set when the surface meets infinity or memory runs out.  About
- * a second per sweep of 2 M points. */
+ * per level; balls->ball_max, when not NULL, one more in all), on a grid
+ * of about `points` points (0: TG_THICKENING_POINTS; at least 1000; the
+ * cell grows as the cube root of fewer).  Returns 0, or -1 with d set when
+ * the surface meets infinity or memory runs out.  About a second per sweep
+ * of 2 M points. */
 #define TG_THICKENING_POINTS 2000000
 int tg_thickening_compute(const tg_surface *s, const tg_thickening_balls *balls,
                           uint32_t points, tg_thickening *t, tg_diag *d);
@@ -578,6 +585,10 @@ typedef struct {
     const double *ball_limit;   /* per level: where its balls change the
                                    topology (tg_thickening_balls.first);
                                    NULL: not computed */
+    const double *ball_max;     /* per level: the ball radius from which larger
+                                   balls change the topology
+                                   (tg_thickening_balls.ball_max); NULL: not
+                                   computed */
 } tg_scad_print;
 #define TG_SCAD_PRINT_TOLERANCE 3e-4
 /* ... refused beyond this many triangles (the union would be slow in

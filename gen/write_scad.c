@@ -502,12 +502,21 @@ static double topology_limit(const tg_scad_print *p)
     return p->thickening ? p->thickening->limit : HUGE_VAL;
 }
 
-/* One level: [limit, [reach per ball], [piece faces, ...], first], each
- * piece's faces clockwise from outside into concat(b + u, b - u, rim wall
- * points); first: the thickness from which its balls change the
- * topology. */
+/* A number, or "1 / 0" (OpenSCAD's infinity) for HUGE_VAL. */
+static void put_number(tg_buf *b, double x)
+{
+    if (isinf(x))
+        tg_buf_str(b, "1 / 0");
+    else
+        tg_buf_double(b, x);
+}
+
+/* One level: [limit, [reach per ball], [piece faces, ...], first,
+ * ball_max], each piece's faces clockwise from outside into concat(b + u,
+ * b - u, rim wall points); first: the thickness from which its balls
+ * change the topology; ball_max: the ball radius from which they do. */
 static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, double first,
-                      int last)
+                      double ball_max, int last)
 {
     tg_buf_str(b, "[");
     tg_buf_double(b, l->limit);
@@ -535,6 +544,8 @@ static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, doubl
     }
     tg_buf_str(b, "], ");
     tg_buf_double(b, first);
+    tg_buf_str(b, ", ");
+    put_number(b, ball_max);
     tg_buf_str(b, last ? "]\n" : "],\n");
 }
 
@@ -542,7 +553,7 @@ static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, doubl
  * vertices are in no piece); the points of the walls on open rims as
  * points and lifts (pieces.h). */
 static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg_pieces *pc,
-                           const double *first)
+                           const double *first, const double *ball_max)
 {
     put_vectors(b, id, "print_points", m->pos, m->nverts);
     put_vectors(b, id, "print_normals", m->vnormal, m->nverts);
@@ -552,12 +563,12 @@ static void put_print_data(tg_buf *b, const char *id, const tg_mesh *m, const tg
     put_function(b, id, "print_levels");
     for (int i = 0; i < pc->nlevels; i++)
         put_level(b, &pc->level[i], pc->nballs, first ? first[i] : pc->level[i].limit,
-                  i + 1 == pc->nlevels);
+                  ball_max ? ball_max[i] : HUGE_VAL, i + 1 == pc->nlevels);
     tg_buf_str(b, "];\n");
 }
 
 static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const tg_pieces *pc,
-                             const tg_thickening *t)
+                             const tg_thickening *t, const double *ball_max)
 {
     tg_out_printf(o, "\n// ---- Printable solid: toric_%s_print(scale, thickness, ball) ----\n"
                      "// No offset of the whole surface is a solid here, so the printable solid is a\n"
@@ -574,8 +585,11 @@ static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const 
         double r = 0;
         for (uint32_t k = 0; k < pc->nballs; k++)
             r = fmax(r, l->reach[k]);
-        tg_out_printf(o, "//   level %d: thickness < %.4g x scale, %lu pieces, ball >= %.4g x scale + thickness/2\n",
+        tg_out_printf(o, "//   level %d: thickness < %.4g x scale, %lu pieces, ball >= %.4g x scale + thickness/2",
                       i, l->limit, (unsigned long)l->npieces, r);
+        if (ball_max && !isinf(ball_max[i]))
+            tg_out_printf(o, ", < %.4g x scale", ball_max[i]);
+        tg_out_str(o, "\n");
     }
     if (t && !isinf(t->limit))
         tg_out_printf(o, "// The points within thickness/2 of the surface have %lu shell(s), Euler\n"
@@ -583,7 +597,9 @@ static void put_print_header(tg_out *o, const char *id, const tg_mesh *m, const 
                          "// stays below that (toric_%s_thickening_limit), so that the solid is a\n"
                          "// thickened copy of the surface.\n",
                       (unsigned long)t->shells, t->euler, t->limit, t->change, id);
-    tg_out_str(o, "// ball = 0 takes the smallest; a larger ball must still hold the cut.\n"
+    tg_out_str(o, "// ball = 0 takes the smallest; a larger ball must still hold the cut, and stay\n"
+                  "// below the radius from which it fills a cavity or closes a hole of the\n"
+                  "// thickened surface (toric_NAME_print_max_ball; swept at the level's thickest).\n"
                   "// CGAL (OpenSCAD 2021) is slow on unions of many faces; OpenSCAD 2025's\n"
                   "// Manifold backend renders them in seconds.\n");
 }
@@ -624,6 +640,12 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
     put_defaults(o, s, t);
     tg_out_printf(o, ") =\n    let (l = _toric_%s_print_levels()[toric_%s_print_level(scale, thickness)])\n"
                      "    len(l[1]) == 0 ? 0 : scale * max(l[1]) + thickness / 2;\n", id, id);
+    tg_out_printf(o, "\n// The largest ball radius that keeps the topology of the thickened surface\n"
+                     "// (1 / 0: any; a larger one fills a cavity or closes a hole of it).\n"
+                     "function toric_%s_print_max_ball", id);
+    put_defaults(o, s, t);
+    tg_out_printf(o, ") =\n    scale * _toric_%s_print_levels()[toric_%s_print_level(scale, thickness)][4];\n",
+                  id, id);
     tg_out_printf(o, "\nmodule toric_%s_print", id);
     put_defaults(o, s, t);
     put_with_id(o, ", ball = 0, merge = false) {\n"
@@ -654,6 +676,13 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
                    "               \" topology from thickness \", scale * l[3], \" on (they fill a cavity or close\",\n"
                    "               \" a hole of the thickened surface); a thinner wall, or\",\n"
                    "               \" toric_@_print(..., merge = true) to make it anyway\"));\n"
+                   "    // l[4]: from this radius on, larger balls than the smallest do\n"
+                   "    assert(merge || ball == 0 || ball < scale * l[4],\n"
+                   "           str(\"toric_@_print: ball = \", ball, \" at scale = \", scale, \" and thickness = \",\n"
+                   "               thickness, \" is not below \", scale * l[4], \" (toric_@_print_max_ball), from\",\n"
+                   "               \" which the balls change the solid's topology (they fill a cavity or close\",\n"
+                   "               \" a hole of the thickened surface); a smaller ball, or\",\n"
+                   "               \" toric_@_print(..., merge = true) to make it anyway\"));\n"
                    "    b = scale * _toric_@_print_points();\n"
                    "    u = (thickness / 2) * _toric_@_print_normals();\n"
                    "    // then the points inside the walls on open rims: on each wall, a little\n"
@@ -673,10 +702,10 @@ static void put_print_code(tg_out *o, const char *id, const tg_scad_print *p, do
 static void put_print(tg_out *o, tg_buf *b, const char *id, const tg_scad_print *p, double s,
                       double t)
 {
-    put_print_header(o, id, p->mesh, p->pieces, p->thickening);
+    put_print_header(o, id, p->mesh, p->pieces, p->thickening, p->ball_max);
     put_print_code(o, id, p, s, t);
     tg_buf_init(b, o);
-    put_print_data(b, id, p->mesh, p->pieces, p->ball_limit);
+    put_print_data(b, id, p->mesh, p->pieces, p->ball_limit, p->ball_max);
     tg_buf_flush(b);
 }
 

@@ -20,8 +20,10 @@ scale = 30; // [15:1:80]
 // wall thickness in mm; must stay below toric_cross_cap_print_max_thickness(scale)
 thickness = 1.2; // [0.4:0.1:2.7]
 // radius of the balls at the pinch points in mm; 0: the smallest that holds the cut
+// (a larger one must stay below toric_cross_cap_print_max_ball, where it would change the topology)
 ball = 0; // [0:0.5:25]
 
 toric_cross_cap_print(scale = scale, thickness = thickness, ball = ball);
 echo(str("thickness below ", toric_cross_cap_print_max_thickness(scale), " mm; ball radius at least ",
-         toric_cross_cap_print_min_ball(scale, thickness), " mm"));
+         toric_cross_cap_print_min_ball(scale, thickness), " mm and below ",
+         toric_cross_cap_print_max_ball(scale, thickness), " mm"));

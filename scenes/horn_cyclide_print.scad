@@ -19,8 +19,10 @@ scale = 4; // [2:0.5:10]
 // wall thickness in mm; must stay below toric_horn2_cyclide_print_max_thickness(scale)
 thickness = 1.2; // [0.4:0.1:5]
 // radius of the balls at the horn points in mm; 0: the smallest that holds the cut
+// (a larger one must stay below toric_horn2_cyclide_print_max_ball, where it would fill a cavity)
 ball = 0; // [0:0.5:25]
 
 toric_horn2_cyclide_print(scale = scale, thickness = thickness, ball = ball);
 echo(str("thickness below ", toric_horn2_cyclide_print_max_thickness(scale), " mm; ball radius at least ",
-         toric_horn2_cyclide_print_min_ball(scale, thickness), " mm"));
+         toric_horn2_cyclide_print_min_ball(scale, thickness), " mm and below ",
+         toric_horn2_cyclide_print_max_ball(scale, thickness), " mm"));

@@ -11,11 +11,15 @@
 #             grids of the torus and adaptive meshes of the torus and the
 #             ring cyclide down to BENCH_SPEED_TOL (default 1e-6), each
 #             written as STL to a file;
+#   writers   build/bench_write: each writer alone, in one process, to a
+#             sink that only counts bytes (no meshing, no kernel writes),
+#             against OBJ by snprintf("%.17g") on the same mesh, for the
+#             torus at BENCH_SPEED_RES and an adaptive ring cyclide;
 #   dtoa      build/bench_dtoa: the number formatter against
 #             printf("%.17g") on the same numbers.
 # Wall times: the best of two runs (three for small meshes, one for the
 # largest adaptive ones).
-#   tests/bench_speed.sh [formats|linear|dtoa]...   (default: all three)
+#   tests/bench_speed.sh [formats|writers|linear|dtoa]...   (default: all four)
 set -u
 cd "$(dirname "$0")/.."
 TG=${TG:-build/toricgen}
@@ -26,7 +30,7 @@ trap 'rm -rf "$T"' EXIT
 # shellcheck source=tests/bench_lib.sh
 source tests/bench_lib.sh
 ln -s /dev/null "$T/null.stl"
-parts=${*:-formats linear dtoa}
+parts=${*:-formats writers linear dtoa}
 
 # stl_triangles FILE: the triangle count of a binary STL
 stl_triangles() { echo $((($(wc -c <"$1") - 84) / 50)); }
@@ -71,6 +75,14 @@ if [[ " $parts " == *" formats "* ]]; then
     echo "(none): the mesh written as STL to /dev/null; write v/s and MB/s are over the wall time beyond it,"
     echo "write v/cpu over the user CPU time beyond it (one core's work, without the kernel's file writes)"
     echo "(-: within 10% of it, below what one run resolves)"
+    echo
+fi
+
+if [[ " $parts " == *" writers "* ]]; then
+    echo "The writers alone (build/bench_write: CPU time, best of 3, to a byte-counting sink)"
+    make -s build/bench_write || exit 1
+    for r in $RESS; do build/bench_write scenes/torus.toric "$r" 3 || exit 1; echo; done
+    build/bench_write scenes/ring_cyclide.toric 1e-5 3 || exit 1
     echo
 fi
 

@@ -157,9 +157,16 @@ one_thickness() {
 one_surface() {
     local spec=$1.toric n diag max h1 h2
     n=$(basename "$1")
-    if ! $TG scad "$spec" -o "$TMP/lib/$n.scad" >"$TMP/lib/$n.log" 2>&1 ||
-        ! grep -q "^module toric_${n}_print(" "$TMP/lib/$n.scad"; then
-        fail "print-lib-$n" "no toric_${n}_print in the library: $(tail -2 "$TMP/lib/$n.log")"
+    # a catalogue surface's library is lib/NAME.scad, which make wrote with
+    # the same toricgen from the same spec (TEST_DEPS); others are written
+    if [ "$spec" = "scenes/$n.toric" ] && [ -f "lib/$n.scad" ] && [ "$TG" = build/toricgen ]; then
+        cp "lib/$n.scad" "$TMP/lib/$n.scad"
+    elif ! $TG scad "$spec" -o "$TMP/lib/$n.scad" >"$TMP/lib/$n.log" 2>&1; then
+        fail "print-lib-$n" "$(tail -2 "$TMP/lib/$n.log")"
+        return
+    fi
+    if ! grep -q "^module toric_${n}_print(" "$TMP/lib/$n.scad"; then
+        fail "print-lib-$n" "no toric_${n}_print in the library"
         return
     fi
     diag=$($TG info "$spec" | awk -v s=$SCALE '$1 == "bbox:" { print sqrt(($5-$2)^2 + ($6-$3)^2 + ($7-$4)^2) * s }')
@@ -224,6 +231,55 @@ if [ -f "$TMP/lib/spindle_cyclide.scad" ]; then
         pass print-assert-thickening-limit "limit $lim x scale"
     else
         fail print-assert-thickening-limit "limit '$lim': $(tail -2 "$TMP/a3.log")"
+    fi
+fi
+
+# a ball larger than the smallest (the spindle cyclide's, at its first
+# thickness): between toric_NAME_print_min_ball and _max_ball the union is
+# still a thickened copy of the surface (build/solidcheck's counts of the
+# STL and of the points within H/2 of the exact surface agree); 1.25 times
+# the largest is refused, and made with merge = true it fills the lemon's
+# cavity: the counts differ
+n=spindle_cyclide
+h=$(sed -n "s/^ok print-$n-1 [^ ]* H = \([^,]*\),.*/\1/p" "$TMP/print-$n.out" 2>/dev/null)
+printf 'use <%s/lib/%s.scad>\necho(b = [toric_%s_print_min_ball(%s, %s), toric_%s_print_max_ball(%s, %s)]);\n' \
+    "$TMP" $n $n $SCALE "$h" $n $SCALE "$h" >"$TMP/balls.scad"
+if [ -n "$h" ] && openscad -o "$TMP/balls.echo" "$TMP/balls.scad" >"$TMP/balls.log" 2>&1; then
+    read -r lo hi < <(sed -n 's/^ECHO: b = \[\(.*\), \(.*\)\]/\1 \2/p' "$TMP/balls.echo")
+    spec=scenes/$n.toric
+    t=$TMP/print-$n-1.exact
+    inside=$(awk -v a="$lo" -v b="$hi" 'BEGIN { printf "%.4g", a + 0.8 * (b - a) }')
+    beyond=$(awk -v b="$hi" 'BEGIN { printf "%.4g", 1.25 * b }')
+    # ball_check TEST BALL MERGE: the union's counts against the exact set's
+    ball_check() {
+        local stl=$TMP/$1.stl c=$TMP/$1.check
+        if ! render "$n" "$stl" "toric_${n}_print(scale = $SCALE, thickness = $h, ball = $2$3);"; then
+            fail "$1" "$(grep -m2 -E 'WARNING|ERROR' "$stl.log" || tail -2 "$stl.log")"
+            return
+        fi
+        build/solidcheck "$spec" "$h" $SCALE "$stl" 2 "$2" >"$c" 2>&1
+        local got="$(key shells "$c") $(key euler "$c")" want="$(key voxel_shells "$t") $(key voxel_euler "$t")"
+        if [ "$(key bad_edges "$c")" != 0 ] || [ "$(key self_intersections "$c")" != 0 ]; then
+            fail "$1" "bad edges $(key bad_edges "$c"), crossing pairs $(key self_intersections "$c")"
+        elif [ -z "$3" ] && [ "$got" = "$want" ]; then
+            pass "$1" "ball $2 (from $lo to $hi): shells, euler $got, as the points within H/2 of the surface"
+        elif [ -n "$3" ] && [ "$got" != "$want" ]; then
+            pass "$1" "ball $2 (merge): shells, euler $got, the points within H/2 of the surface $want"
+        else
+            fail "$1" "ball $2$3: shells, euler $got; the points within H/2 of the surface $want"
+        fi
+    }
+    if [ -z "$lo" ] || [ -z "$hi" ] || ! awk -v a="$lo" -v b="$hi" 'BEGIN { exit !(b > a) }' || [ ! -s "$t" ]; then
+        fail print-ball-larger "no range of balls at H = $h: '$lo' to '$hi'"
+    else
+        ball_check print-ball-larger "$inside" ""
+        if ! render "$n" "$TMP/ball-beyond.stl" "toric_${n}_print(scale = $SCALE, thickness = $h, ball = $beyond);" &&
+            grep -q "toric_${n}_print_max_ball" "$TMP/ball-beyond.stl.log" && [ ! -s "$TMP/ball-beyond.stl" ]; then
+            pass print-assert-ball-too-large "ball $beyond refused (largest $hi)"
+        else
+            fail print-assert-ball-too-large "ball $beyond: $(tail -2 "$TMP/ball-beyond.stl.log")"
+        fi
+        ball_check print-ball-beyond-merged "$beyond" ", merge = true"
     fi
 fi
 

@@ -73,6 +73,10 @@ build/optbound: tests/optbound.c build/libtoricgen.a | build/tests
 build/bench_dtoa: tests/bench_dtoa.c build/libtoricgen.a | build/tests
 	$(say) CC $@
 	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
+# the writers alone, to a counting sink (tests/bench speed)
+build/bench_write: tests/bench_write.c build/libtoricgen.a | build/tests
+	$(say) CC $@
+	$(Q)$(CC) $(WARN) $(CFLAGS) -Igen -o $@ $< build/libtoricgen.a $(TG_LIBS)
 build/imgcmp: tests/imgcmp.c build/tools/rgbpng.o | build/tests
 	$(say) CC $@
 	$(Q)$(CC) $(WARN) $(CFLAGS) -Itools -MMD -MP -MF build/tests/imgcmp.d -o $@ $< build/tools/rgbpng.o $(PNG_LIBS)
@@ -84,7 +88,7 @@ test: $(TEST_DEPS)
 	@bash tests/run.sh $(if $(T),-k '$(T)')
 test-core: $(TEST_DEPS)
 	@bash tests/run.sh -g core
-bench: build/toricgen build/scadcheck build/imgcmp build/check_implicit build/bench_dtoa build/optbound
+bench: build/toricgen build/scadcheck build/imgcmp build/check_implicit build/bench_dtoa build/bench_write build/optbound
 	@bash tests/bench
 bench-pov: build/toricgen build/imgcmp
 	@bash tests/bench_pov.sh

@@ -766,10 +766,31 @@ TEST(thickening_balls_change_a_cavity)
     const double centre[6] = {0, 0, 1, 0, 0, -1}, reach[2] = {0.8, 0.8}, lo[2] = {0, 2.5},
                  hi[2] = {1.5, 3};
     double first[2] = {-1, -1};
-    tg_thickening_balls balls = {centre, 2, 2, reach, lo, hi, first};
+    tg_thickening_balls balls = {centre, 2, 2, reach, lo, hi, first, NULL};
     tg_thickening t;
     CHECK(job && !tg_thickening_compute(tg_job_surface(job), &balls, 0, &t, &d));
     CHECK(fabs(first[0] - 0.4) <= 2 * t.cell && first[1] == 3);
+    tg_job_free(job);
+}
+
+/* The same balls at the poles of the unit sphere, on a level that ends
+ * below that change (h < 0.2), whose smallest ball is then 0.9 at most:
+ * a larger ball keeps the topology until the two meet at the centre, at
+ * radius 1 whatever h (past it the cavity is a ring), so the largest
+ * ball is 1 to within the grid.  The level above the sphere's limit gets
+ * no bound. */
+TEST(thickening_largest_ball_is_where_balls_meet)
+{
+    tg_diag d = {0};
+    tg_job *job = job_of(sphere_spec, 2, 2, &d);
+    const double centre[6] = {0, 0, 1, 0, 0, -1}, reach[2] = {0.8, 0.8}, lo[2] = {0, 2.5},
+                 hi[2] = {0.2, 3};
+    double first[2] = {-1, -1}, ball_max[2] = {-1, -1};
+    tg_thickening_balls balls = {centre, 2, 2, reach, lo, hi, first, ball_max};
+    tg_thickening t;
+    CHECK(job && !tg_thickening_compute(tg_job_surface(job), &balls, 250000, &t, &d));
+    CHECK(first[0] == 0.2 && fabs(ball_max[0] - 1) <= 2 * t.cell);
+    CHECK(isinf(ball_max[1]));
     tg_job_free(job);
 }
 
@@ -1136,6 +1157,7 @@ int main(int argc, char **argv)
         T(empty_input_every_entry_point), T(decimate_keeps_a_closed_manifold), T(edge_map_matches_a_list), T(decimate_leaves_fixed_faces),
         T(pieces_are_closed_slabs_with_shared_walls), T(rim_walls_are_fans_and_diamonds),
         T(thickened_sphere_fills_at_its_diameter), T(thickening_balls_change_a_cavity),
+        T(thickening_largest_ball_is_where_balls_meet),
         T(crease_split_follows_two_crossing_planes),
         T(adaptive_faces_follow_the_rulings), T(catalogue_normals_agree_with_faces),
         T(mutated_specs_never_crash),
