@@ -304,19 +304,30 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
     raw.triangles_sampled = soup->nfaces;
     *st = raw;
     /* a collapse that brings a face through a nearby sheet is avoided by
-     * decimating again with the vertices around such faces fixed */
-    uint8_t *fixed = NULL;
+     * decimating again with the vertices around such faces fixed; that
+     * cannot help where the undecimated boundary crosses already (its
+     * edge splits made the faces cross), so that is counted first, once:
+     * each decimation is a pass over the whole boundary */
+    uint8_t *fixed = NULL, *mark = NULL;
     uint32_t *kept = NULL;
+    uint64_t n = 0;
+    int counted = trusted;
     tg_mesh *out = decimated(soup, err, NULL, &kept);
     for (int round = 0; out; round++) {
         int same = check_solid(out, st) && st->shells == raw.shells && st->euler == raw.euler;
         if (same && crossings_as_written(out, h, NULL) == 0) {
             free(kept);
             free(fixed);
+            free(mark);
             tg_mesh_free(whole);
             return out;
         }
-        if (!same || round == FIX_ROUNDS ||
+        if (same && !counted) {
+            counted = 1;
+            mark = calloc((size_t)whole->nfaces + 1, 1);
+            n = mark ? crossings_as_written(whole, h, mark) : UINT64_MAX;
+        }
+        if (!same || n != 0 || round == FIX_ROUNDS ||
             fix_near_crossings(soup, out, kept, h, (2 << round) * g, &fixed))
             break;
         tg_mesh_free(out);
@@ -329,8 +340,10 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
     *st = raw;
     if (trusted)
         return whole;
-    uint8_t *mark = calloc((size_t)whole->nfaces + 1, 1);
-    uint64_t n = mark ? crossings_as_written(whole, h, mark) : UINT64_MAX;
+    if (!counted) {
+        mark = calloc((size_t)whole->nfaces + 1, 1);
+        n = mark ? crossings_as_written(whole, h, mark) : UINT64_MAX;
+    }
     if (n == 0) {
         free(mark);
         return whole;
