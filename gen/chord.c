@@ -81,14 +81,6 @@ double tg_point_deviation(const tg_surface *s, const double q[2], int copy, cons
     return a ? fmax(dev, line_gap(x, a, b)) : dev;
 }
 
-/* chord_side_reach2 of face f. */
-static double face_reach2(const tg_mesh *m, uint32_t f)
-{
-    const uint32_t *t = &m->tri[3 * (size_t)f];
-    return chord_side_reach2(&m->pos[3 * (size_t)t[0]], &m->pos[3 * (size_t)t[1]],
-                             &m->pos[3 * (size_t)t[2]]);
-}
-
 static void corner_param(const tg_surface *s, const tg_mesh *m, uint32_t a, double q[2])
 {
     for (int k = 0; k < 2; k++)
@@ -173,7 +165,8 @@ double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjac
         return -1;
     }
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3}, r2 = face_reach2(m, f);
+        double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+        double r2 = chord_side_reach2(m->pos, &m->tri[3 * (size_t)f]);
         double e = fmax(lattice_error(s, m, f, fl[f], r2, 5, 0), deviation(s, m, f, c, -1, r2));
         coarse[f] = (float)e;
         err = fmax(err, e);
@@ -183,7 +176,8 @@ double tg_mesh_chord_error(const tg_surface *s, const tg_mesh *m, const tg_adjac
     double bound = m->tolerance > 0 ? m->tolerance * diag : err;
     for (uint32_t f = 0; f < m->nfaces; f++)
         if ((double)coarse[f] * TG_CHORD_FINE_MARGIN > bound * (1 - 1e-6))
-            err = fmax(err, lattice_error(s, m, f, fl[f], face_reach2(m, f), 10, 2));
+            err = fmax(err, lattice_error(s, m, f, fl[f],
+                                          chord_side_reach2(m->pos, &m->tri[3 * (size_t)f]), 10, 2));
     free(coarse);
     free(fl);
     return diag > 0 ? err / diag : 0;

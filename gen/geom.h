@@ -122,9 +122,11 @@ static inline double chord_gap(const double x[3], const double flat[3], const do
  * s by k s^2 / 2; across a face of height w whose chord error is within a
  * tolerance E, the curvature is at most about 8 E / w^2 (k w^2 / 8 is the
  * error of a chord of length w), so below s = w / 20 the missed part stays
- * within about 1 % of E, in whichever direction the face is long. */
-static inline double chord_side_reach2(const double a[3], const double b[3], const double c[3])
+ * within about 1 % of E, in whichever direction the face is long.  The
+ * face is t (3 indices into pos, 3 coordinates each). */
+static inline double chord_side_reach2(const double *pos, const uint32_t t[3])
 {
+    const double *a = &pos[3 * (size_t)t[0]], *b = &pos[3 * (size_t)t[1]], *c = &pos[3 * (size_t)t[2]];
     double n[3], e1[3], e2[3], e3[3];
     sub3(b, a, e1);
     sub3(c, a, e2);

@@ -412,14 +412,6 @@ static double deviation_at(const tg_wmesh *w, uint32_t f, const double b[3], int
     return tg_point_deviation(w->s, q, c[0].chart, flat, normal_only, ea, eb, reach2, x);
 }
 
-/* chord_side_reach2 of face f. */
-static double face_reach2(const tg_wmesh *w, uint32_t f)
-{
-    const uint32_t *v = &w->tri[3 * (size_t)f];
-    return chord_side_reach2(&w->pos[3 * (size_t)v[0]], &w->pos[3 * (size_t)v[1]],
-                             &w->pos[3 * (size_t)v[2]]);
-}
-
 static double deviation(const tg_wmesh *w, uint32_t f, const double b[3], int boundary_edge,
                         double reach2)
 {
@@ -492,7 +484,8 @@ static const edge_rec *measured_edge(const tg_wmesh *w, edge_map *em, uint32_t f
     if (r->err_rel < 0) {
         double bc[3] = {0, 0, 0}, x[3], da[3], db[3];
         bc[k] = bc[(k + 1) % 3] = 0.5;
-        double err = deviation_at(w, f, bc, r->f[1] == UINT32_MAX ? k : -1, face_reach2(w, f), x);
+        double err = deviation_at(w, f, bc, r->f[1] == UINT32_MAX ? k : -1,
+                                  chord_side_reach2(w->pos, &w->tri[3 * (size_t)f]), x);
         sub3(x, &w->pos[3 * (size_t)a], da);
         sub3(x, &w->pos[3 * (size_t)b], db);
         double len = isfinite(err) ? norm3(da) + norm3(db) : INFINITY;
@@ -514,7 +507,7 @@ static double face_error(const tg_wmesh *w, edge_map *em, uint32_t f)
     for (int k = 0; k < 3; k++)
         e = fmax(e, edge_err(measured_edge(w, em, f, k)));
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    return fmax(e, deviation(w, f, c, -1, face_reach2(w, f)));
+    return fmax(e, deviation(w, f, c, -1, chord_side_reach2(w->pos, &w->tri[3 * (size_t)f])));
 }
 
 /* The largest deviation at the points (i, j, k) / n of face f's
@@ -542,7 +535,7 @@ static int face_fails_dense(const tg_wmesh *w, const edge_map *em, uint32_t f, d
     for (int c = 0; c < 3; c++)
         boundary[c] = on_boundary(em, w, f, c);
     double c[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    double reach2 = face_reach2(w, f); /* once per face, not per point */
+    double reach2 = chord_side_reach2(w->pos, &w->tri[3 * (size_t)f]); /* once, not per point */
     double e = fmax(lattice_error(w, boundary, reach2, f, 5, 0), deviation(w, f, c, -1, reach2));
     if (e > tol)
         return 1;

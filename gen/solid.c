@@ -168,6 +168,14 @@ static uint64_t crossings_as_written(const tg_mesh *m, double cell, uint8_t *mar
     return n;
 }
 
+/* The crossings of m as crossings_as_written counts them, every crossing
+ * face marked in *mark (made here, nfaces entries; free it). */
+static uint64_t marked_crossings(const tg_mesh *m, double cell, uint8_t **mark)
+{
+    *mark = calloc((size_t)m->nfaces + 1, 1);
+    return *mark ? crossings_as_written(m, cell, *mark) : UINT64_MAX;
+}
+
 /* Fixes the vertices of sp within reach of the bounding box of a face of
  * out that crosses another (out's faces are kept's, in order; *fixed,
  * allocated at the first call, has nverts entries).  Returns 0, or -1
@@ -324,8 +332,7 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
         }
         if (same && !counted) {
             counted = 1;
-            mark = calloc((size_t)whole->nfaces + 1, 1);
-            n = mark ? crossings_as_written(whole, h, mark) : UINT64_MAX;
+            n = marked_crossings(whole, h, &mark);
         }
         if (!same || n != 0 || round == FIX_ROUNDS ||
             fix_near_crossings(soup, out, kept, h, (2 << round) * g, &fixed))
@@ -340,10 +347,8 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
     *st = raw;
     if (trusted)
         return whole;
-    if (!counted) {
-        mark = calloc((size_t)whole->nfaces + 1, 1);
-        n = mark ? crossings_as_written(whole, h, mark) : UINT64_MAX;
-    }
+    if (!counted)
+        n = marked_crossings(whole, h, &mark);
     if (n == 0) {
         free(mark);
         return whole;

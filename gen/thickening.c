@@ -492,6 +492,16 @@ static void read_surface(const grid *g, const sweep *sw, tg_thickening *t)
     t->cell = g->cell;
 }
 
+/* The distance from x to the nearest of the balls' centres (HUGE_VAL
+ * when there are none). */
+static double nearest_centre(const tg_thickening_balls *bl, const double x[3])
+{
+    double v = HUGE_VAL;
+    for (uint32_t b = 0; b < bl->nballs; b++)
+        v = fmin(v, dist3(x, &bl->centre[3 * (size_t)b]));
+    return v;
+}
+
 /* The distance to the union of the balls of radius reach at the centres
  * and the surface, clamped at 0 (inside a ball). */
 static void union_field(const grid *g, const tg_thickening_balls *bl, double reach, float *f)
@@ -500,11 +510,9 @@ static void union_field(const grid *g, const tg_thickening_balls *bl, double rea
         for (int32_t j = 0; j < g->n[1]; j++)
             for (int32_t i = 0; i < g->n[0]; i++) {
                 size_t p = point_index(g, i, j, k);
-                double x[3], v = g->dist[p];
+                double x[3];
                 grid_point(g, i, j, k, x);
-                for (uint32_t b = 0; b < bl->nballs; b++)
-                    v = fmin(v, dist3(x, &bl->centre[3 * (size_t)b]) - reach);
-                f[p] = (float)fmax(v, 0);
+                f[p] = (float)fmax(fmin(g->dist[p], nearest_centre(bl, x) - reach), 0);
             }
 }
 
@@ -521,11 +529,9 @@ static double ball_max_at(const grid *g, const tg_thickening_balls *bl, double h
         for (int32_t j = 0; j < g->n[1]; j++)
             for (int32_t i = 0; i < g->n[0]; i++) {
                 size_t p = point_index(g, i, j, k);
-                double x[3], v = HUGE_VAL;
+                double x[3];
                 grid_point(g, i, j, k, x);
-                for (uint32_t b = 0; b < bl->nballs; b++)
-                    v = fmin(v, dist3(x, &bl->centre[3 * (size_t)b]));
-                f[p] = g->dist[p] <= h / 2 ? 0 : (float)v;
+                f[p] = g->dist[p] <= h / 2 ? 0 : (float)nearest_centre(bl, x);
             }
     sweep sw;
     if (sweep_build(g, f, &sw))

@@ -502,13 +502,10 @@ static double topology_limit(const tg_scad_print *p)
     return p->thickening ? p->thickening->limit : HUGE_VAL;
 }
 
-/* A number, or "1 / 0" (OpenSCAD's infinity) for HUGE_VAL. */
-static void put_number(tg_buf *b, double x)
+/* x as OpenSCAD reads it: "1 / 0" (its infinity) for HUGE_VAL. */
+static const char *scad_number(char buf[32], double x)
 {
-    if (isinf(x))
-        tg_buf_str(b, "1 / 0");
-    else
-        tg_buf_double(b, x);
+    return isinf(x) ? "1 / 0" : tg_fmt_double(buf, x);
 }
 
 /* One level: [limit, [reach per ball], [piece faces, ...], first,
@@ -544,8 +541,9 @@ static void put_level(tg_buf *b, const tg_piece_level *l, uint32_t nballs, doubl
     }
     tg_buf_str(b, "], ");
     tg_buf_double(b, first);
+    char num[32];
     tg_buf_str(b, ", ");
-    put_number(b, ball_max);
+    tg_buf_str(b, scad_number(num, ball_max));
     tg_buf_str(b, last ? "]\n" : "],\n");
 }
 
@@ -610,10 +608,8 @@ static void put_topology_limit(tg_out *o, const char *id, double lim, const char
 {
     tg_out_printf(o, "\n// The thickness at scale 1 at which the points within thickness/2 of the\n"
                      "// surface change topology (1 / 0: never).\ntoric_%s_thickening_limit = ", id);
-    if (isinf(lim))
-        tg_out_str(o, "1 / 0");
-    else
-        tg_out_double(o, lim);
+    char num[32];
+    tg_out_str(o, scad_number(num, lim));
     tg_out_printf(o, ";\n\nfunction toric_%s_thickening_limit(scale = ", id);
     tg_out_double(o, s);
     tg_out_printf(o, ") = scale * toric_%s_thickening_limit;\n", id);
