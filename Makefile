@@ -38,7 +38,7 @@ endif
 LIB_NAMES = bigmem diag out dtoa lex expr spec lattice polygons toric covering infinity degree eval describe \
             nodes domain edgemap refine \
             assemble mesh chord offset \
-            adjacency topology shell thickness pieces u64map distfield marching levelsplit decimate crossing solid thickening job stats \
+            adjacency topology shell thickness pieces u64map distfield marching levelplanes conepoint levelsplit decimate crossing solid thickening job stats \
             write_obj write_stl write_info write_scad write_pov write_scene
 # What a program linking build/libtoricgen.a needs besides it.
 TG_LIBS   = -lm

@@ -2,7 +2,9 @@
 #include "levelsplit.h"
 
 #include "bigmem.h"
+#include "conepoint.h"
 #include "geom.h"
+#include "levelplanes.h"
 #include "u64map.h"
 
 #include <math.h>
@@ -20,71 +22,15 @@ enum { CHORD_ROUNDS = 3 };
 /* New vertices closer than this share of a cell may be merged. */
 #define MERGE_SHARE 0.25
 
-/* Feet farther apart than the points by this share of a cell: the two
- * points are nearest to different sheets. */
-#define JUMP_SHARE 0.5
-
-/* The pull of a crease point towards the edge's middle, which fixes it
- * along the crease (per plane, against a plane's weight of 1). */
-#define PULL 1e-3
-
 static const double *P(const tg_soup *s, uint32_t v)
 {
     return &s->pos[3 * (size_t)v];
-}
-
-/* The unit direction from v's foot to v: the normal of the level set. */
-static void offset_dir(const tg_soup *s, uint32_t v, double g[3])
-{
-    sub3(P(s, v), &s->foot[3 * (size_t)v], g);
-    normalize3(g);
-}
-
-static int jumps(const tg_soup *s, uint32_t a, uint32_t b, double cell)
-{
-    return dist3(&s->foot[3 * (size_t)a], &s->foot[3 * (size_t)b]) >
-           dist3(P(s, a), P(s, b)) + JUMP_SHARE * cell;
 }
 
 static void midpoint(const tg_soup *s, uint32_t a, uint32_t b, double m[3])
 {
     for (int k = 0; k < 3; k++)
         m[k] = (P(s, a)[k] + P(s, b)[k]) / 2;
-}
-
-/* The crease point c of edge (a, b): the least-squares point of the
- * tangent planes at a and b, pulled slightly towards the edge's middle,
- * which fixes it along the crease line (the point of the line nearest the
- * middle); 0 when the system is singular. */
-static int crease_point(const tg_soup *s, uint32_t a, uint32_t b, double c[3])
-{
-    double mid[3], m[3][3] = {{0}}, r[3] = {0, 0, 0};
-    midpoint(s, a, b, mid);
-    for (int i = 0; i < 2; i++) {
-        uint32_t v = i ? b : a;
-        double g[3], x[3];
-        offset_dir(s, v, g);
-        sub3(P(s, v), mid, x);
-        double gx = dot3(g, x);
-        for (int j = 0; j < 3; j++) {
-            r[j] += g[j] * gx;
-            for (int k = 0; k < 3; k++)
-                m[j][k] += g[j] * g[k];
-        }
-    }
-    for (int k = 0; k < 3; k++)
-        m[k][k] += 2 * PULL;
-    double inv[3][3];
-    cross3(m[1], m[2], inv[0]);
-    cross3(m[2], m[0], inv[1]);
-    cross3(m[0], m[1], inv[2]);
-    double det = dot3(m[0], inv[0]);
-    if (!(det > 0))
-        return 0;
-    /* m is symmetric: the rows of its inverse are inv[k] / det */
-    for (int k = 0; k < 3; k++)
-        c[k] = mid[k] + dot3(inv[k], r) / det;
-    return 1;
 }
 
 static uint64_t edge_key(uint32_t a, uint32_t b)
@@ -106,13 +52,17 @@ typedef struct {
     const tg_level_avoid *avoid;
 } splitter;
 
-static int avoided(const splitter *sp, const double x[3])
+int tg_level_avoided(const tg_level_avoid *a, const double x[3])
 {
-    const tg_level_avoid *a = sp->avoid;
     for (uint32_t i = 0; a && i < a->n; i++)
         if (dist3(x, &a->at[3 * (size_t)i]) < a->radius)
             return 1;
     return 0;
+}
+
+static int avoided(const splitter *sp, const double x[3])
+{
+    return tg_level_avoided(sp->avoid, x);
 }
 
 static uint32_t merged_root(const splitter *sp, uint32_t v)
@@ -128,29 +78,6 @@ static uint32_t split_of(const splitter *sp, uint32_t a, uint32_t b)
     uint32_t i = tg_u64map_get(&sp->edges, edge_key(a, b));
     return i == UINT32_MAX || sp->split[i] == UINT32_MAX ? UINT32_MAX
                                                            : merged_root(sp, sp->split[i]);
-}
-
-/* Moves c, the tangent planes' crease point of edge (a, b), onto the
- * level along the bisector of the two sheets' normals, to first order
- * (the tangent planes lie up to a cell away, where the offsets curve);
- * 1 when it is then within LEVEL_SHARE of the level, its foot in foot. */
-static int crease_onto_level(const splitter *sp, uint32_t a, uint32_t b, double c[3],
-                             double foot[3])
-{
-    double ga[3], gb[3], gc[3], u[3];
-    offset_dir(sp->s, a, ga);
-    offset_dir(sp->s, b, gb);
-    for (int k = 0; k < 3; k++)
-        u[k] = ga[k] + gb[k];
-    double d = tg_field_nearest(sp->f, c, foot, NULL);
-    sub3(c, foot, gc);
-    if (normalize3(u) && normalize3(gc) && dot3(gc, u) > 0.3) {
-        double step = (sp->level - d) / dot3(gc, u);
-        for (int k = 0; k < 3; k++)
-            c[k] += step * u[k];
-        d = tg_field_nearest(sp->f, c, foot, NULL);
-    }
-    return fabs(d - sp->level) <= LEVEL_SHARE * sp->level;
 }
 
 /* Splits edge (a, b) at x (foot q; apex: on a crease).  Returns 0, or -1
@@ -183,11 +110,13 @@ static int propose_crease(splitter *sp, uint32_t a, uint32_t b)
 {
     tg_soup *s = sp->s;
     double c[3], foot[3], mid[3];
-    if (s->apex[a] || s->apex[b] || !jumps(s, a, b, sp->f->spacing) || !crease_point(s, a, b, c))
+    uint32_t v[2] = {a, b};
+    if (s->apex[a] || s->apex[b] || !tg_level_jumps(s, a, b, sp->f->spacing) ||
+        !tg_level_planes_meet(s, v, 2, c))
         return 0;
     midpoint(s, a, b, mid);
     if (avoided(sp, mid) || !(dist3(c, mid) <= 2 * dist3(P(s, a), P(s, b))) ||
-        !crease_onto_level(sp, a, b, c, foot))
+        !tg_level_onto(s, sp->f, sp->level, LEVEL_SHARE, v, 2, c, foot))
         return 0;
     return add_split(sp, a, b, c, foot, 1);
 }
@@ -220,8 +149,8 @@ static int may_bend(const splitter *sp, const uint32_t *v, int n, double per)
     for (int i = 0; i < n; i++)
         for (int j = i + 1; j < n; j++) {
             double gi[3], gj[3];
-            offset_dir(sp->s, v[i], gi);
-            offset_dir(sp->s, v[j], gj);
+            tg_level_normal(sp->s, v[i], gi);
+            tg_level_normal(sp->s, v[j], gj);
             len = fmax(len, dist3(P(sp->s, v[i]), P(sp->s, v[j])));
             turn = fmax(turn, dist3(gi, gj));
         }
@@ -319,28 +248,6 @@ static int split_face(const tg_soup *s, const uint32_t t[3], const uint32_t x[3]
 #undef FACE
 }
 
-/* Whether face t turns the way the offsets at its corners point (a face
- * of crease vertices only: the way the face `was` it comes from). */
-static int faces_out(const tg_soup *s, const uint32_t t[3], const uint32_t was[3])
-{
-    double n[3], g[3];
-    int checked = 0;
-    tri_cross(P(s, t[0]), P(s, t[1]), P(s, t[2]), n);
-    for (int k = 0; k < 3; k++) {
-        if (s->apex[t[k]])
-            continue;
-        offset_dir(s, t[k], g);
-        if (!(dot3(n, g) > 0))
-            return 0;
-        checked = 1;
-    }
-    if (!checked) {
-        tri_cross(P(s, was[0]), P(s, was[1]), P(s, was[2]), g);
-        return dot3(n, g) > 0;
-    }
-    return 1;
-}
-
 static void face_splits(const splitter *sp, const uint32_t t[3], uint32_t x[3])
 {
     for (int k = 0; k < 3; k++)
@@ -360,7 +267,7 @@ static int good_split(const splitter *sp, const uint32_t t[3], uint32_t out[4][3
             const uint32_t *o = out[i];
             if (o[0] == o[1] || o[1] == o[2] || o[2] == o[0])
                 continue;   /* between two merged crease vertices */
-            ok = n == 1 || faces_out(sp->s, o, t);
+            ok = n == 1 || tg_level_face_out(sp->s, o, t);
             memmove(out[kept++], o, sizeof out[0]);
         }
         if (ok && kept)
@@ -485,7 +392,11 @@ out:
 
 long tg_level_split(tg_soup *s, const tg_field *f, double level, const tg_level_avoid *avoid)
 {
-    long total = split_round(s, f, level, 0, 0, avoid);
+    long total = tg_cone_points(s, f, level, avoid);
+    if (total >= 0) {
+        long n = split_round(s, f, level, 0, 0, avoid);
+        total = n < 0 ? n : total + n;
+    }
     uint32_t recent = 0;
     for (int r = 0; r < CHORD_ROUNDS && total >= 0; r++) {
         uint32_t first = s->nverts;

@@ -47,6 +47,9 @@ typedef struct {
     double radius;
 } tg_level_avoid;
 
+/* Whether x is within radius of one of a's points (a may be NULL). */
+int tg_level_avoided(const tg_level_avoid *a, const double x[3]);
+
 /* Splits the edges of s, the level set distance = level of f, as above:
  * one round across creases, then rounds where the middles are off; none
  * near avoid (may be NULL).  Returns the number of edges split, or -1

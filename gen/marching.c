@@ -145,6 +145,14 @@ uint32_t tg_soup_add_vertex(tg_soup *s, const double x[3], const double q[3], in
     return s->nverts++;
 }
 
+uint32_t tg_soup_add_face(tg_soup *s, const uint32_t t[3])
+{
+    if (make_room((void **)&s->tri, s->nfaces, &s->capfaces, 3, sizeof *s->tri, 8192))
+        return UINT32_MAX;
+    memcpy(&s->tri[3 * (size_t)s->nfaces], t, 3 * sizeof *t);
+    return s->nfaces++;
+}
+
 static int add_face(march *m, uint32_t a, uint32_t b, uint32_t c)
 {
     tg_soup *s = m->out;

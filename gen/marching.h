@@ -36,6 +36,9 @@ int tg_march(const tg_field *f, double level, tg_soup *out, tg_diag *d);
 /* Appends a vertex at x with foot q; its index, or UINT32_MAX when memory
  * runs out. */
 uint32_t tg_soup_add_vertex(tg_soup *s, const double x[3], const double q[3], int apex);
+
+/* Appends face t; its index, or UINT32_MAX when memory runs out. */
+uint32_t tg_soup_add_face(tg_soup *s, const uint32_t t[3]);
 void tg_soup_free(tg_soup *s);
 
 #endif

@@ -75,3 +75,11 @@ uint32_t tg_u64map_put(tg_u64map *m, uint64_t key, uint32_t val)
     m->n++;
     return val;
 }
+
+int tg_u64map_set(tg_u64map *m, uint64_t key, uint32_t val)
+{
+    if (tg_u64map_put(m, key, val) == UINT32_MAX && val != UINT32_MAX)
+        return -1;
+    m->val[slot_of(m, key)] = val;
+    return 0;
+}

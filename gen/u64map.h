@@ -24,4 +24,8 @@ uint32_t tg_u64map_get(const tg_u64map *m, uint64_t key);
  * UINT32_MAX when memory runs out. */
 uint32_t tg_u64map_put(tg_u64map *m, uint64_t key, uint32_t val);
 
+/* Stores val as the value of key, there or not.  Returns 0, or -1 when
+ * memory runs out. */
+int tg_u64map_set(tg_u64map *m, uint64_t key, uint32_t val);
+
 #endif

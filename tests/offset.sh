@@ -25,8 +25,8 @@
 #   offset-dev-NAME-K     the boundary against the exact offset (points at
 #                         H/2), both ways, farther than 2 H from singular
 #                         points: the 99th percentile within 2 % of H, the
-#                         largest within 2 % too, except for the cases of
-#                         max_dev below (3 % and 12 %)
+#                         largest within 2 % too, except for the 1-horn
+#                         part (max_dev below: 12 %)
 #   offset-cgal-NAME      at 7 %: OpenSCAD 2021.01 imports it into a
 #                         difference() with a cube (CGAL), no warning, and
 #                         admesh accepts the result; not for the sphere and
@@ -81,16 +81,14 @@ closed_form() {
 }
 
 # The largest deviation of the boundary from the exact offset (both ways),
-# per H: 2 %, except where edge splits onto the offset (gen/levelsplit.h)
-# leave some faces as marched: a cone point of the offset on the cubic of
-# revolution's axis, the neck of the torus's hole at 7 % (its radius there
-# is about one grid cell), and the 1-horn cyclide at 4 % and the 1-horn
-# part, where the offset of the concave side nearly folds (README,
-# "Offset solids")
+# per H: 2 %, except on the 1-horn part, where the offset of the concave
+# side nearly folds and the rims' two tubes almost touch near the horn
+# point: edge splits onto the offset (gen/levelsplit.h) and cone points
+# (gen/conepoint.h) leave some faces there as marched (README, "Offset
+# solids")
 max_dev() {
-    case $1-$2 in
-    horn1_cyclide-4|horn1_part-*) echo 0.12 ;;
-    cubic_revolution-*|torus-7) echo 0.03 ;;
+    case $1 in
+    horn1_part) echo 0.12 ;;
     *) echo 0.02 ;;
     esac
 }

@@ -21,8 +21,9 @@
  *                                grid) whose distance to the surface is
  *                                below h/2, times the box volume; its
  *                                standard error
- *   dev_out                      max over points of FILE (vertices, edge
- *                                midpoints, centroids) of |dist - h/2| / h
+ *   dev_out                      max over points of FILE (every facet's
+ *                                centroid; vertices and edge midpoints
+ *                                sampled) of |dist - h/2| / h
  *   dev_in                       max over points of the exact offsets
  *                                (p +- h/2 n at the dense mesh's vertices,
  *                                where no other sheet is nearer) of their
@@ -854,11 +855,13 @@ int main(int argc, char **argv)
     vec worst_at = {0, 0, 0};
     double *rims = malloc(4 * (size_t)(s.nf + 8) * sizeof *rims);
     uint32_t step = getenv("SOLIDCHECK_ALL") ? 1 : s.nf / 12000 + 1;
-    for (uint32_t f = 0; f < s.nf; f += step) {
+    for (uint32_t f = 0; f < s.nf; f++) {
         vec a = s.v[s.t[3 * f]], b = s.v[s.t[3 * f + 1]], c = s.v[s.t[3 * f + 2]];
-        vec pts[4] = {a, vmul(vadd(a, b), 0.5), vmul(vadd(a, c), 0.5),
-                      vmul(vadd(a, vadd(b, c)), 1.0 / 3)};
-        for (int q = 0; q < 4; q++) {
+        vec pts[4] = {vmul(vadd(a, vadd(b, c)), 1.0 / 3), a, vmul(vadd(a, b), 0.5),
+                      vmul(vadd(a, c), 0.5)};
+        /* every face's centroid (a face off the offset is farthest off
+         * there: the largest needs all of them), the others sampled */
+        for (int q = 0; q < (f % step ? 1 : 4); q++) {
             double dist = tgrid_dist(&surf, pts[q], h, 0);
             if (near_singular(pts[q], sing, ns, skip))
                 continue;

@@ -717,6 +717,38 @@ static double worst_off_level(const tg_soup *s, double level)
     return worst;
 }
 
+/* Mesh m (taken over), its distance field of spacing cell and the level
+ * set distance = level, marched. */
+typedef struct {
+    tg_mesh *m;
+    tg_adjacency *a;
+    tg_field f;
+    tg_soup s;
+    int marched;
+} marched_level;
+
+/* 1 when every step worked. */
+static int march_level(marched_level *ml, tg_mesh *m, double level, double cell)
+{
+    tg_diag d = {0};
+    memset(ml, 0, sizeof *ml);
+    ml->m = m;
+    ml->a = m ? tg_adjacency_build(m) : NULL;
+    ml->marched = ml->a &&
+                  !tg_field_build(&ml->f, m->pos, m->tri, m->nfaces, ml->a, cell, level + 2 * cell, &d) &&
+                  !tg_march(&ml->f, level, &ml->s, &d);
+    return ml->marched;
+}
+
+static void marched_level_free(marched_level *ml)
+{
+    if (ml->marched)
+        tg_soup_free(&ml->s);
+    tg_field_free(&ml->f);
+    tg_adjacency_free(ml->a);
+    tg_mesh_free(ml->m);
+}
+
 /* Marching bridges the concave creases of two crossing slabs (the valleys
  * between them, where the distances to both planes are the level): with
  * cells of 0.4 of the level, a face's middle stands up to 14 % of the
@@ -724,22 +756,70 @@ static double worst_off_level(const tg_soup *s, double level)
  * creases, within 5 % (a few slivers next to a crease stay as marched). */
 TEST(crease_split_follows_two_crossing_planes)
 {
-    tg_diag d = {0};
-    tg_mesh *m = crossing_squares(8);
-    tg_adjacency *a = m ? tg_adjacency_build(m) : NULL;
-    tg_field f = {0};
-    tg_soup s;
     const double level = 0.25, cell = 0.1;
-    CHECK(a && !tg_field_build(&f, m->pos, m->tri, m->nfaces, a, cell, level + 2 * cell, &d));
-    CHECK(!tg_march(&f, level, &s, &d));
-    double before = worst_off_level(&s, level);
-    long split = tg_level_split(&s, &f, level, NULL);
-    double after = worst_off_level(&s, level);
-    CHECK(before > 0.1 && split > 0 && after <= 0.05 && after < before / 2);
-    tg_soup_free(&s);
-    tg_field_free(&f);
-    tg_adjacency_free(a);
-    tg_mesh_free(m);
+    marched_level ml;
+    int ok = march_level(&ml, crossing_squares(8), level, cell);
+    double before = ok ? worst_off_level(&ml.s, level) : 0;
+    long split = ok ? tg_level_split(&ml.s, &ml.f, level, NULL) : 0;
+    double after = ok ? worst_off_level(&ml.s, level) : 1;
+    marched_level_free(&ml);
+    CHECK(ok && before > 0.1 && split > 0 && after <= 0.05 && after < before / 2);
+}
+
+#define PI 3.14159265358979323846
+
+/* A torus of radii R = 1, r = 1/2 about the z axis, n x n/2 quads. */
+static tg_mesh *torus_mesh(uint32_t n)
+{
+    uint32_t nv = n / 2;
+    tg_mesh *m = tg_mesh_new(n * nv, 0, 2 * n * nv);
+    if (!m)
+        return NULL;
+    for (uint32_t j = 0; j < nv; j++)
+        for (uint32_t i = 0; i < n; i++) {
+            double u = 2 * PI * i / n, v = 2 * PI * j / nv, w = 1 + 0.5 * cos(v);
+            double *p = &m->pos[3 * (size_t)(j * n + i)];
+            p[0] = w * cos(u), p[1] = w * sin(u), p[2] = 0.5 * sin(v);
+        }
+    uint32_t *t = m->tri;
+    for (uint32_t j = 0; j < nv; j++)
+        for (uint32_t i = 0; i < n; i++) {
+            uint32_t a = j * n + i, b = j * n + (i + 1) % n, c = (j + 1) % nv * n + i,
+                     d = (j + 1) % nv * n + (i + 1) % n;
+            uint32_t q[6] = {a, b, d, a, d, c};
+            memcpy(t, q, sizeof q);
+            t += 6;
+        }
+    return m;
+}
+
+/* The nearest vertex of s to x: its distance. */
+static double nearest_vertex(const tg_soup *s, const double x[3])
+{
+    double best = INFINITY;
+    for (uint32_t v = 0; v < s->nverts; v++)
+        best = fmin(best, hypot(hypot(s->pos[3 * (size_t)v] - x[0], s->pos[3 * (size_t)v + 1] - x[1]),
+                                s->pos[3 * (size_t)v + 2] - x[2]));
+    return best;
+}
+
+/* The points at distance 0.6 from that torus include the two on its axis
+ * at z = +-sqrt(1.1^2 - 1), nearest to the whole inner equator: there the
+ * level set is a cone, whose tips marching misses by a share of a cell
+ * (cells of 0.12).  tg_level_split puts a vertex at each, within 1 % of
+ * the level (the closed form; the mesh's own torus is within 1e-3 of the
+ * exact one). */
+TEST(cone_points_on_a_torus_axis)
+{
+    const double level = 0.6, cell = 0.12, z = sqrt(1.1 * 1.1 - 1);
+    const double up[3] = {0, 0, z}, down[3] = {0, 0, -z};
+    marched_level ml;
+    int ok = march_level(&ml, torus_mesh(128), level, cell);
+    double before = ok ? fmin(nearest_vertex(&ml.s, up), nearest_vertex(&ml.s, down)) : 0;
+    long split = ok ? tg_level_split(&ml.s, &ml.f, level, NULL) : 0;
+    double after = ok ? fmax(nearest_vertex(&ml.s, up), nearest_vertex(&ml.s, down)) : 1;
+    marched_level_free(&ml);
+    CHECK(ok && split > 0 && before > 0.02 * level && after <= 0.01 * level);
 }
 
 /* The unit sphere thickened is a shell (one part, one cavity) until the
@@ -1159,6 +1239,7 @@ int main(int argc, char **argv)
         T(thickened_sphere_fills_at_its_diameter), T(thickening_balls_change_a_cavity),
         T(thickening_largest_ball_is_where_balls_meet),
         T(crease_split_follows_two_crossing_planes),
+        T(cone_points_on_a_torus_axis),
         T(adaptive_faces_follow_the_rulings), T(catalogue_normals_agree_with_faces),
         T(mutated_specs_never_crash),
     };
