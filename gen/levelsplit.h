@@ -50,10 +50,12 @@ typedef struct {
 /* Whether x is within radius of one of a's points (a may be NULL). */
 int tg_level_avoided(const tg_level_avoid *a, const double x[3]);
 
-/* Splits the edges of s, the level set distance = level of f, as above:
- * one round across creases, then rounds where the middles are off; none
- * near avoid (may be NULL).  Returns the number of edges split, or -1
- * when memory runs out (s is then a valid mesh, with the rounds before). */
+/* Puts vertices at the cone points of s, the level set distance = level
+ * of f (tg_cone_points, conepoint.h), then splits its edges as above: one
+ * round across creases, then rounds where the middles are off; none near
+ * avoid (may be NULL).  Returns the number of vertices put and edges
+ * split, or -1 when memory runs out (s is then a valid mesh, with the
+ * rounds before). */
 long tg_level_split(tg_soup *s, const tg_field *f, double level, const tg_level_avoid *avoid);
 
 #endif

@@ -359,8 +359,9 @@ static tg_mesh *finished(tg_soup *soup, double h, double err, int trusted, tg_so
     return NULL;
 }
 
-/* The boundary at distance h/2 of the field: marched, its edges split
- * onto the level (levelsplit.h), and finished.  Where the splits made
+/* The boundary at distance h/2 of the field: marched, vertices put at
+ * its cone points and its edges split onto the level (levelsplit.h), and
+ * finished.  Where the splits made
  * faces cross, they are made again without the ones near those places,
  * up to SPLIT_TRIES times; then none are. */
 static tg_mesh *boundary(const tg_field *f, double h, double acc, tg_solid_stats *st,
