@@ -30,6 +30,8 @@ int tg_level_jumps(const tg_soup *s, uint32_t a, uint32_t b, double cell)
 int tg_planes_meet(const double (*x)[3], const double (*g)[3], int n, double c[3])
 {
     double mid[3] = {0, 0, 0}, m[3][3] = {{0}}, r[3] = {0, 0, 0};
+    if (n < 1)
+        return 0;
     for (int i = 0; i < n; i++)
         for (int k = 0; k < 3; k++)
             mid[k] += x[i][k];

@@ -32,7 +32,8 @@ enum { TG_PLANES_MAX = 128 };
 /* The least-squares common point c of the planes through x[i] across the
  * unit normals g[i], i < n, pulled slightly towards the points' centroid,
  * which fixes it along a crease line (two planes: the point of the line
- * nearest the middle of the two points); 0 when the system is singular. */
+ * nearest the middle of the two points); 0 when the system is singular
+ * (as with no planes). */
 int tg_planes_meet(const double (*x)[3], const double (*g)[3], int n, double c[3]);
 
 /* tg_planes_meet of the tangent planes of v[0 .. n), n <= TG_PLANES_MAX

@@ -13,12 +13,14 @@
 #include <string.h>
 #include <time.h>
 
+#include "conepoint.h"
 #include "crossing.h"
 #include "decimate.h"
 #include "distfield.h"
 #include "edgemap.h"
 #include "expr.h"
 #include "lattice.h"
+#include "levelplanes.h"
 #include "levelsplit.h"
 #include "lex.h"
 #include "marching.h"
@@ -618,6 +620,9 @@ TEST(empty_input_every_entry_point)
     tg_soup none = {0};
     tg_field nofield = {0};
     CHECK(tg_level_split(&none, &nofield, 1, NULL) == 0 && none.nfaces == 0);
+    CHECK(tg_cone_points(&none, &nofield, 1, NULL) == 0 && none.nfaces == 0);
+    double at[3] = {0, 0, 0};
+    CHECK(!tg_planes_meet(NULL, NULL, 0, at) && !tg_level_planes_meet(&none, NULL, 0, at));
     CHECK(tg_mark_crossings(NULL, NULL, 0, 1, 0, NULL) == 0);
     size_t before = b.len;
     CHECK(!tg_write_stl_offset(&o, s, &empty, 1, &d) && b.len == before + 84);
