@@ -47,7 +47,6 @@ typedef struct {
     tg_u64map edges;        /* directed edge (a << 32 | b) -> its face */
     uint32_t fan[MAX_FLIPS + 3]; /* the faces around the new vertex */
     int nfan;
-    uint32_t snapped;       /* the vertex snap_to moved */
 } coner;
 
 static const double *P(const tg_soup *s, uint32_t v)
@@ -154,14 +153,7 @@ static int tip_point(const tg_soup *s, const tg_field *f, double level, const ti
             if (j == n)
                 v[n++] = x;
         }
-    memset(axis, 0, 3 * sizeof *axis);
-    for (int i = 0; i < n; i++) {
-        double g[3];
-        tg_level_normal(s, v[i], g);
-        for (int k = 0; k < 3; k++)
-            axis[k] += g[k];
-    }
-    return normalize3(axis) && tg_level_planes_meet(s, v, n, c) &&
+    return tg_level_mean_normal(s, v, n, axis) && tg_level_planes_meet(s, v, n, c) &&
            dist3(c, tp->at) < f->spacing && refine(s, f, level, v, n, c) &&
            dist3(c, tp->at) < f->spacing && tg_level_onto(s, f, level, LEVEL_SHARE, v, n, c, foot);
 }
@@ -210,6 +202,22 @@ static int note_face(coner *cn, uint32_t face)
         if (tg_u64map_set(&cn->edges, dkey(t[k], t[(k + 1) % 3]), face))
             return -1;
     return 0;
+}
+
+/* The face beyond face `face`'s edge (p, q), which has it as (q, p), and
+ * that face's third corner in *r; UINT32_MAX when there is none (or the
+ * map's face has changed since). */
+static uint32_t face_beyond(const coner *cn, uint32_t face, uint32_t p, uint32_t q, uint32_t *r)
+{
+    uint32_t other = tg_u64map_get(&cn->edges, dkey(q, p));
+    if (other == UINT32_MAX || other == face)
+        return UINT32_MAX;
+    const uint32_t *u = T(cn, other);
+    int j = u[0] == q ? 0 : u[1] == q ? 1 : u[2] == q ? 2 : -1;
+    if (j < 0 || u[(j + 1) % 3] != p)
+        return UINT32_MAX;
+    *r = u[(j + 2) % 3];
+    return other;
 }
 
 /* Whether the faces a, b, c turn the way the offset does (was: the face
@@ -267,16 +275,11 @@ static int split_edge(coner *cn, uint32_t face, int k, uint32_t x)
 {
     uint32_t t[3];
     memcpy(t, T(cn, face), sizeof t);
-    uint32_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
-    uint32_t other = tg_u64map_get(&cn->edges, dkey(b, a));
-    if (other == UINT32_MAX || other == face)
+    uint32_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3], w;
+    uint32_t other = face_beyond(cn, face, a, b, &w);
+    if (other == UINT32_MAX)
         return 0;
-    uint32_t u[3];
-    memcpy(u, T(cn, other), sizeof u);
-    int j = u[0] == b ? 0 : u[1] == b ? 1 : u[2] == b ? 2 : -1;
-    if (j < 0 || u[(j + 1) % 3] != a)
-        return 0;
-    uint32_t w = u[(j + 2) % 3];
+    const uint32_t *u = T(cn, other);
     uint32_t out[4][3] = {{a, x, c}, {b, x, w}, {x, b, c}, {x, a, w}}, in[2] = {face, other};
     if (!all_out(cn->s, out, 1, t) || !all_out(cn->s, out + 2, 1, t) ||
         !all_out(cn->s, out + 1, 1, u) || !all_out(cn->s, out + 3, 1, u))
@@ -300,25 +303,19 @@ static int in_fan(const coner *cn, uint32_t r)
  * corner r of the face beyond, when both new faces turn the right way and
  * lie nearer the level than the two old ones; 1 when it flips, -1 when
  * memory runs out. */
-static int flip_opposite(coner *cn, const tg_field *f, uint32_t face, uint32_t x)
+static int flip_opposite(coner *cn, uint32_t face, uint32_t x)
 {
-    uint32_t *t = T(cn, face), a[3];
+    uint32_t *t = T(cn, face), a[3], r;
     int k = t[0] == x ? 0 : t[1] == x ? 1 : 2;
     uint32_t p = t[(k + 1) % 3], q = t[(k + 2) % 3];
-    uint32_t other = tg_u64map_get(&cn->edges, dkey(q, p));
-    if (other == UINT32_MAX || other == face)
+    uint32_t other = face_beyond(cn, face, p, q, &r);
+    if (other == UINT32_MAX || r == x || in_fan(cn, r))
         return 0;
-    uint32_t *u = T(cn, other);
-    int j = u[0] == q ? 0 : u[1] == q ? 1 : u[2] == q ? 2 : -1;
-    if (j < 0 || u[(j + 1) % 3] != p)
-        return 0; /* not the face beyond any more */
-    uint32_t r = u[(j + 2) % 3];
-    if (r == x || in_fan(cn, r))
-        return 0;
-    uint32_t out[2][3] = {{x, p, r}, {x, r, q}};
+    uint32_t *u = T(cn, other), out[2][3] = {{x, p, r}, {x, r, q}};
     memcpy(a, t, sizeof a);
     if (!all_out(cn->s, out, 2, a) || !all_out(cn->s, out + 1, 1, u))
         return 0;
+    const tg_field *f = cn->f;
     double before = fmax(off_level(cn->s, f, cn->level, t), off_level(cn->s, f, cn->level, u));
     double after = fmax(off_level(cn->s, f, cn->level, out[0]),
                         off_level(cn->s, f, cn->level, out[1]));
@@ -332,12 +329,12 @@ static int flip_opposite(coner *cn, const tg_field *f, uint32_t face, uint32_t x
 
 /* Flips the edges around new vertex x to it while that helps (at most
  * MAX_FLIPS); -1 when memory runs out. */
-static int flip_around(coner *cn, const tg_field *f, uint32_t x)
+static int flip_around(coner *cn, uint32_t x)
 {
     for (int changed = 1, flips = 0; changed && flips < MAX_FLIPS;) {
         changed = 0;
         for (int i = 0; i < cn->nfan && flips < MAX_FLIPS; i++) {
-            int rc = flip_opposite(cn, f, cn->fan[i], x);
+            int rc = flip_opposite(cn, cn->fan[i], x);
             if (rc < 0)
                 return -1;
             flips += rc;
@@ -380,8 +377,9 @@ static double fan_off(const coner *cn)
 /* Moves the corner of tip tp's faces nearest to c onto c (foot: its foot),
  * when it is within a cell of c, every face around it then turns the right way and the faces lie
  * nearer the level: a narrow pit, whose tip lies under a corner rather
- * than a face.  1 when it does, with the faces around it in cn->fan. */
-static int snap_to(coner *cn, const tip *tp, const double c[3], const double foot[3])
+ * than a face.  The vertex moved, with the faces around it in cn->fan;
+ * UINT32_MAX when none is. */
+static uint32_t snap_to(coner *cn, const tip *tp, const double c[3], const double foot[3])
 {
     tg_soup *s = cn->s;
     uint32_t w = UINT32_MAX, face = 0;
@@ -394,7 +392,7 @@ static int snap_to(coner *cn, const tip *tp, const double c[3], const double foo
             }
         }
     if (w == UINT32_MAX || !(dist3(P(s, w), c) <= cn->f->spacing) || !fan_of(cn, w, face))
-        return 0;
+        return UINT32_MAX;
     double was[3], was_foot[3], before = fan_off(cn);
     memcpy(was, P(s, w), sizeof was);
     memcpy(was_foot, &s->foot[3 * (size_t)w], sizeof was_foot);
@@ -408,10 +406,9 @@ static int snap_to(coner *cn, const tip *tp, const double c[3], const double foo
         memcpy(&s->pos[3 * (size_t)w], was, sizeof was);
         memcpy(&s->foot[3 * (size_t)w], was_foot, sizeof was_foot);
         s->apex[w] = 0;
-        return 0;
+        return UINT32_MAX;
     }
-    cn->snapped = w;
-    return 1;
+    return w;
 }
 
 /* put_tip's vertex at c (foot: its foot; axis: the cone's axis): into a
@@ -444,12 +441,11 @@ static int put_at(coner *cn, const tip *tp, const double c[3], const double foot
         if (!rc && above[o] && least[o] < EDGE_SHARE)
             rc = split_edge(cn, tp->face[o], (weak[o] + 1) % 3, x);
         if (rc)
-            return rc < 0 ? -1 : flip_around(cn, cn->f, x) ? -1 : 1;
+            return rc < 0 ? -1 : flip_around(cn, x) ? -1 : 1;
     }
     s->nverts--;
-    if (snap_to(cn, tp, c, foot))
-        return flip_around(cn, cn->f, cn->snapped) ? -1 : 1;
-    return 0;
+    uint32_t w = snap_to(cn, tp, c, foot);
+    return w == UINT32_MAX ? 0 : flip_around(cn, w) ? -1 : 1;
 }
 
 /* Puts the vertex of tip tips[i] into one of its faces that takes it:

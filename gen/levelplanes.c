@@ -27,6 +27,18 @@ int tg_level_jumps(const tg_soup *s, uint32_t a, uint32_t b, double cell)
            dist3(P(s, a), P(s, b)) + 0.5 * cell;
 }
 
+int tg_level_mean_normal(const tg_soup *s, const uint32_t *v, int n, double u[3])
+{
+    memset(u, 0, 3 * sizeof *u);
+    for (int i = 0; i < n; i++) {
+        double g[3];
+        tg_level_normal(s, v[i], g);
+        for (int k = 0; k < 3; k++)
+            u[k] += g[k];
+    }
+    return normalize3(u);
+}
+
 int tg_planes_meet(const double (*x)[3], const double (*g)[3], int n, double c[3])
 {
     double mid[3] = {0, 0, 0}, m[3][3] = {{0}}, r[3] = {0, 0, 0};
@@ -77,16 +89,11 @@ int tg_level_planes_meet(const tg_soup *s, const uint32_t *v, int n, double c[3]
 int tg_level_onto(const tg_soup *s, const tg_field *f, double level, double share,
                   const uint32_t *v, int n, double c[3], double foot[3])
 {
-    double gc[3], u[3] = {0, 0, 0};
-    for (int i = 0; i < n; i++) {
-        double g[3];
-        tg_level_normal(s, v[i], g);
-        for (int k = 0; k < 3; k++)
-            u[k] += g[k];
-    }
+    double gc[3], u[3];
+    int along = tg_level_mean_normal(s, v, n, u);
     double d = tg_field_nearest(f, c, foot, NULL);
     sub3(c, foot, gc);
-    if (normalize3(u) && normalize3(gc) && dot3(gc, u) > 0.3) {
+    if (along && normalize3(gc) && dot3(gc, u) > 0.3) {
         double step = (level - d) / dot3(gc, u);
         for (int k = 0; k < 3; k++)
             c[k] += step * u[k];

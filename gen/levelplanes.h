@@ -26,6 +26,9 @@ void tg_level_normal(const tg_soup *s, uint32_t v, double g[3]);
  * all one rim point, does not give that). */
 int tg_level_jumps(const tg_soup *s, uint32_t a, uint32_t b, double cell);
 
+/* The unit mean of the normals of v[0 .. n) in u; 0 when they cancel. */
+int tg_level_mean_normal(const tg_soup *s, const uint32_t *v, int n, double u[3]);
+
 /* The most planes tg_level_planes_meet takes. */
 enum { TG_PLANES_MAX = 128 };
 

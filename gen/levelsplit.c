@@ -60,11 +60,6 @@ int tg_level_avoided(const tg_level_avoid *a, const double x[3])
     return 0;
 }
 
-static int avoided(const splitter *sp, const double x[3])
-{
-    return tg_level_avoided(sp->avoid, x);
-}
-
 static uint32_t merged_root(const splitter *sp, uint32_t v)
 {
     while (sp->merged[v - sp->first] != v)
@@ -115,7 +110,7 @@ static int propose_crease(splitter *sp, uint32_t a, uint32_t b)
         !tg_level_planes_meet(s, v, 2, c))
         return 0;
     midpoint(s, a, b, mid);
-    if (avoided(sp, mid) || !(dist3(c, mid) <= 2 * dist3(P(s, a), P(s, b))) ||
+    if (tg_level_avoided(sp->avoid, mid) || !(dist3(c, mid) <= 2 * dist3(P(s, a), P(s, b))) ||
         !tg_level_onto(s, sp->f, sp->level, LEVEL_SHARE, v, 2, c, foot))
         return 0;
     return add_split(sp, a, b, c, foot, 1);
@@ -166,7 +161,7 @@ static int propose_chord(splitter *sp, uint32_t a, uint32_t b)
     if ((a < sp->recent && b < sp->recent) || !may_bend(sp, v, 2, 1.0 / 8))
         return 0;   /* looked at in the round before, or flat */
     midpoint(sp->s, a, b, mid);
-    if (avoided(sp, mid))
+    if (tg_level_avoided(sp->avoid, mid))
         return 0;
     double d = tg_field_nearest(sp->f, mid, foot, NULL);
     if (!(fabs(d - sp->level) > CHORD_SHARE * sp->level))
@@ -193,7 +188,7 @@ static int propose_centroid(splitter *sp, const uint32_t t[3])
         for (int i = 0; i < 3; i++)
             c[i] += P(sp->s, t[k])[i] / 3;
     }
-    if (avoided(sp, c) ||
+    if (tg_level_avoided(sp->avoid, c) ||
         !(fabs(tg_field_nearest(sp->f, c, foot, NULL) - sp->level) > CHORD_SHARE * sp->level))
         return 0;
     uint32_t a = t[longest], b = t[(longest + 1) % 3];

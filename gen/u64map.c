@@ -60,26 +60,35 @@ static int grow(tg_u64map *m)
     return 0;
 }
 
-uint32_t tg_u64map_put(tg_u64map *m, uint64_t key, uint32_t val)
+/* The slot of key in *i, taken for it with value val when it is not
+ * there: 1 then, 0 when it was there, -1 when memory runs out. */
+static int place(tg_u64map *m, uint64_t key, uint32_t val, size_t *i)
 {
-    size_t i = slot_of(m, key);
-    if (m->key[i])
-        return m->val[i];
+    *i = slot_of(m, key);
+    if (m->key[*i])
+        return 0;
     if (2 * (m->n + 1) > m->cap) {
         if (grow(m))
-            return UINT32_MAX;
-        i = slot_of(m, key);
+            return -1;
+        *i = slot_of(m, key);
     }
-    m->key[i] = key + 1;
-    m->val[i] = val;
+    m->key[*i] = key + 1;
+    m->val[*i] = val;
     m->n++;
-    return val;
+    return 1;
+}
+
+uint32_t tg_u64map_put(tg_u64map *m, uint64_t key, uint32_t val)
+{
+    size_t i;
+    return place(m, key, val, &i) < 0 ? UINT32_MAX : m->val[i];
 }
 
 int tg_u64map_set(tg_u64map *m, uint64_t key, uint32_t val)
 {
-    if (tg_u64map_put(m, key, val) == UINT32_MAX && val != UINT32_MAX)
+    size_t i;
+    if (place(m, key, val, &i) < 0)
         return -1;
-    m->val[slot_of(m, key)] = val;
+    m->val[i] = val;
     return 0;
 }

@@ -729,7 +729,6 @@ typedef struct {
     tg_adjacency *a;
     tg_field f;
     tg_soup s;
-    int marched;
 } marched_level;
 
 /* 1 when every step worked. */
@@ -739,16 +738,14 @@ static int march_level(marched_level *ml, tg_mesh *m, double level, double cell)
     memset(ml, 0, sizeof *ml);
     ml->m = m;
     ml->a = m ? tg_adjacency_build(m) : NULL;
-    ml->marched = ml->a &&
-                  !tg_field_build(&ml->f, m->pos, m->tri, m->nfaces, ml->a, cell, level + 2 * cell, &d) &&
-                  !tg_march(&ml->f, level, &ml->s, &d);
-    return ml->marched;
+    return ml->a &&
+           !tg_field_build(&ml->f, m->pos, m->tri, m->nfaces, ml->a, cell, level + 2 * cell, &d) &&
+           !tg_march(&ml->f, level, &ml->s, &d);
 }
 
 static void marched_level_free(marched_level *ml)
 {
-    if (ml->marched)
-        tg_soup_free(&ml->s);
+    tg_soup_free(&ml->s);   /* zero until marched; tg_march frees on failure */
     tg_field_free(&ml->f);
     tg_adjacency_free(ml->a);
     tg_mesh_free(ml->m);
